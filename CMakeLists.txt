@@ -1,0 +1,81 @@
+# One core, two builds.
+#   native (g++):       the core library, its GoogleTest suite (ctest), run under
+#                       AddressSanitizer and UBSan when ROTCALC_SANITIZE is on.
+#   Emscripten (emcmake): the same core plus src/bindings into dist/rotcalc_wasm.mjs,
+#                       a single-file ES module (the .wasm is embedded).
+cmake_minimum_required(VERSION 3.20)
+project(rotcalc VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Eigen is header-only. Under emcmake the toolchain confines find_package to
+# its sysroot, so point at Debian's headers directly there.
+if(EMSCRIPTEN)
+  add_library(eigen INTERFACE)
+  target_include_directories(eigen SYSTEM INTERFACE /usr/include/eigen3)
+  set(EIGEN_TARGET eigen)
+else()
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  set(EIGEN_TARGET Eigen3::Eigen)
+endif()
+
+add_library(rotcalc_core STATIC
+  src/core/quaternion.cpp
+  src/core/matrix.cpp
+  src/core/angle_axis.cpp
+  src/core/rotation_vector.cpp
+  src/core/euler.cpp
+  src/core/batch.cpp)
+target_include_directories(rotcalc_core PUBLIC src)
+target_link_libraries(rotcalc_core PUBLIC ${EIGEN_TARGET})
+# No heap in Eigen's fixed-size paths; make any accidental dynamic use loud.
+target_compile_definitions(rotcalc_core PUBLIC EIGEN_NO_MALLOC_IN_FIXED_SIZE=1)
+if(NOT MSVC)
+  target_compile_options(rotcalc_core PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+
+if(EMSCRIPTEN)
+  add_executable(rotcalc_wasm src/bindings/bindings.cpp)
+  target_link_libraries(rotcalc_wasm PRIVATE rotcalc_core)
+  # Emscripten 3.1.6 (see shared TOOLCHAIN notes): the ES6 loader's Node branch
+  # needs __dirname, so build for web/worker only; SINGLE_FILE embeds the wasm
+  # so Node, browsers and bundlers all find it without fetch() on a path.
+  target_link_options(rotcalc_wasm PRIVATE
+    --bind
+    -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createRotcalcModule
+    -sENVIRONMENT=web,worker -sASSERTIONS=0 -sSINGLE_FILE=1
+    -sFILESYSTEM=0 -sALLOW_MEMORY_GROWTH=1
+    -sEXPORTED_RUNTIME_METHODS=HEAPF64
+    -sINCOMING_MODULE_JS_API=[])
+  set_target_properties(rotcalc_wasm PROPERTIES
+    SUFFIX ".mjs"
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/dist)
+else()
+  option(ROTCALC_SANITIZE "Build the native tests with ASan and UBSan" ON)
+  option(ROTCALC_TESTS "Build the native tests" ON)
+  if(ROTCALC_TESTS)
+    enable_testing()
+    find_package(GTest REQUIRED)
+    add_executable(rotcalc_native_tests
+      tests/native/fixtures.cpp
+      tests/native/test_quaternion.cpp
+      tests/native/test_chapter.cpp
+      tests/native/test_euler.cpp
+      tests/native/test_batch.cpp)
+    target_link_libraries(rotcalc_native_tests PRIVATE rotcalc_core GTest::gtest_main)
+    if(ROTCALC_SANITIZE)
+      foreach(t rotcalc_core rotcalc_native_tests)
+        target_compile_options(${t} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                            -fno-sanitize-recover=undefined)
+        target_link_options(${t} PRIVATE -fsanitize=address,undefined)
+      endforeach()
+    endif()
+    include(GoogleTest)
+    gtest_discover_tests(rotcalc_native_tests)
+  endif()
+endif()

@@ -1,0 +1,116 @@
+// The one embind file: it only translates. Every function takes addresses of
+// double arrays in the WASM heap (written and read by the JS facade through
+// HEAPF64) and a count, and calls the core's flat kernels; no per-call
+// allocation, no value_array temporaries (each costs ~100 ns per call).
+// Errors cross as a Status code; the facade reads where and why from
+// error_*() and words the message.
+#include <emscripten/bind.h>
+
+#include <cstdint>
+
+#include "core/batch.hpp"
+
+namespace {
+using Address = std::uintptr_t;
+using rotcalc::BatchResult;
+
+// One reusable buffer for all transfers: single values and chunks of a batch.
+// Static, so converting any number of rotations never grows the heap.
+constexpr std::size_t scratch_doubles = 1 << 17;  // 1 MiB
+alignas(16) double scratch[scratch_doubles];
+
+BatchResult last_error;
+
+const double* in(Address a) { return reinterpret_cast<const double*>(a); }
+double* out(Address a) { return reinterpret_cast<double*>(a); }
+
+int report(const BatchResult& r) {
+  last_error = r;
+  return static_cast<int>(r.status);
+}
+
+rotcalc::EulerSequence sequence(int a0, int a1, int a2, bool intrinsic) {
+  rotcalc::EulerSequence s;
+  s.axes[0] = a0, s.axes[1] = a1, s.axes[2] = a2;
+  s.intrinsic = intrinsic;
+  return s;
+}
+
+int from_quaternions(Address i, std::size_t n, bool scalar_first, Address q) {
+  return report(rotcalc::from_quaternions(in(i), n, scalar_first, out(q)));
+}
+int from_matrices(Address i, std::size_t n, double tolerance, bool orthonormalize, Address q,
+                  Address distance) {
+  return report(rotcalc::from_matrices(in(i), n, tolerance, orthonormalize, out(q),
+                                       distance ? out(distance) : nullptr));
+}
+int from_angle_axis(Address i, std::size_t n, double scale, Address q) {
+  return report(rotcalc::from_angle_axis(in(i), n, scale, out(q)));
+}
+int from_rotation_vectors(Address i, std::size_t n, double scale, Address q) {
+  return report(rotcalc::from_rotation_vectors(in(i), n, scale, out(q)));
+}
+int from_euler(int a0, int a1, int a2, bool intrinsic, Address i, std::size_t n, double scale,
+               Address q) {
+  return report(rotcalc::from_euler(sequence(a0, a1, a2, intrinsic), in(i), n, scale, out(q)));
+}
+
+void to_quaternions(Address q, std::size_t n, bool scalar_first, Address o) {
+  rotcalc::to_quaternions(in(q), n, scalar_first, out(o));
+}
+void to_matrices(Address q, std::size_t n, Address o) { rotcalc::to_matrices(in(q), n, out(o)); }
+void to_angle_axis(Address q, std::size_t n, double scale, Address o) {
+  rotcalc::to_angle_axis(in(q), n, scale, out(o));
+}
+void to_angle_axis_pairs(Address q, std::size_t n, double scale, Address o) {
+  rotcalc::to_angle_axis_pairs(in(q), n, scale, out(o));
+}
+void to_rotation_vectors(Address q, std::size_t n, double scale, Address o) {
+  rotcalc::to_rotation_vectors(in(q), n, scale, out(o));
+}
+void to_euler(int a0, int a1, int a2, bool intrinsic, Address q, std::size_t n, double scale,
+              Address o, Address gimbal_lock) {
+  rotcalc::to_euler(sequence(a0, a1, a2, intrinsic), in(q), n, scale, out(o),
+                    gimbal_lock ? out(gimbal_lock) : nullptr);
+}
+void check_matrices(Address m, std::size_t n, Address o) {
+  rotcalc::check_matrices(in(m), n, out(o));
+}
+void multiply(Address a, std::size_t as, Address b, std::size_t bs, std::size_t n, Address q) {
+  rotcalc::multiply(in(a), as, in(b), bs, n, out(q));
+}
+void inverse(Address q, std::size_t n, Address o) { rotcalc::inverse(in(q), n, out(o)); }
+void apply(Address q, std::size_t qs, Address v, std::size_t vs, std::size_t n, bool inv,
+           Address o) {
+  rotcalc::apply(in(q), qs, in(v), vs, n, inv, out(o));
+}
+void angle_between(Address a, std::size_t as, Address b, std::size_t bs, std::size_t n,
+                   double scale, Address o) {
+  rotcalc::angle_between(in(a), as, in(b), bs, n, scale, out(o));
+}
+}  // namespace
+
+EMSCRIPTEN_BINDINGS(rotcalc) {
+  using emscripten::function;
+  function("scratch_address", +[]() { return reinterpret_cast<Address>(scratch); });
+  function("scratch_doubles", +[]() { return scratch_doubles; });
+  function("error_index", +[]() { return last_error.index; });
+  function("error_detail", +[](int k) { return last_error.detail[k & 1]; });
+
+  function("from_quaternions", &from_quaternions);
+  function("from_matrices", &from_matrices);
+  function("from_angle_axis", &from_angle_axis);
+  function("from_rotation_vectors", &from_rotation_vectors);
+  function("from_euler", &from_euler);
+  function("to_quaternions", &to_quaternions);
+  function("to_matrices", &to_matrices);
+  function("to_angle_axis", &to_angle_axis);
+  function("to_angle_axis_pairs", &to_angle_axis_pairs);
+  function("to_rotation_vectors", &to_rotation_vectors);
+  function("to_euler", &to_euler);
+  function("check_matrices", &check_matrices);
+  function("multiply", &multiply);
+  function("inverse", &inverse);
+  function("apply", &apply);
+  function("angle_between", &angle_between);
+}

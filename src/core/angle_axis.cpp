@@ -1,0 +1,56 @@
+#include "core/angle_axis.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/quaternion.hpp"
+
+namespace rotcalc {
+
+Status quaternion_from_angle_axis(double angle, const Vector3& axis, Quaternion& q) {
+  if (!std::isfinite(angle) || !axis.allFinite()) return Status::non_finite;
+  const double n = stable_norm(axis.x(), axis.y(), axis.z());
+  if (n == 0.0) return Status::zero_norm;
+  const double scale = std::max({std::abs(axis.x()), std::abs(axis.y()), std::abs(axis.z())});
+  const Vector3 v = (axis / scale) / (n / scale);  // two steps: safe for tiny axes
+  const double h = 0.5 * angle, s = std::sin(h);
+  q = canonical({std::cos(h), s * v.x(), s * v.y(), s * v.z()});
+  return Status::ok;
+}
+
+Matrix3 matrix_from_angle_axis(double angle, const Vector3& v) {
+  Matrix3 hat;
+  hat << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;  // [v]x, eq. 1.7
+  // 1 - cos(theta) = 2 sin^2(theta/2), without cancellation for small theta.
+  const double s = std::sin(0.5 * angle);
+  return std::cos(angle) * Matrix3::Identity() + 2.0 * s * s * (v * v.transpose()) +
+         std::sin(angle) * hat;
+}
+
+AngleAxis angle_axis_from_quaternion(const Quaternion& q) {
+  const Quaternion c = canonical(q);  // w >= 0 puts theta in [0, pi]
+  const double s = stable_norm(c.x, c.y, c.z);
+  if (s == 0.0) return {0.0, Vector3::UnitX()};
+  return {2.0 * std::atan2(s, c.w), Vector3(c.x / s, c.y / s, c.z / s)};
+}
+
+AngleAxisPairs angle_axis_pairs(const Quaternion& q) {
+  const AngleAxis a = angle_axis_from_quaternion(q);
+  AngleAxisPairs p;
+  p.pairs[0] = a;
+  if (a.angle == 0.0) {
+    p.kind = AngleAxisKind::identity;
+    p.count = 1;
+  } else if (canonical(q).w == 0.0) {  // theta is exactly pi: sin(theta) = 0
+    p.kind = AngleAxisKind::half_turn;
+    p.count = 2;
+    p.pairs[1] = {a.angle, -a.axis};
+  } else {
+    p.kind = AngleAxisKind::general;
+    p.count = 2;
+    p.pairs[1] = {-a.angle, -a.axis};  // eq. 1.39: sin(theta) v = sin(-theta)(-v)
+  }
+  return p;
+}
+
+}  // namespace rotcalc

@@ -1,0 +1,28 @@
+// Rotation matrices: is a 3x3 matrix one, and which rotation is nearest.
+#pragma once
+
+#include "core/types.hpp"
+
+namespace rotcalc {
+
+// How far M is from SO(3): R^T R = I (six constraints) and det R = 1
+// (chapter, introduction). Both are reported so a face can explain a reject.
+struct MatrixCheck {
+  double orthogonality_error = 0.0;  // ||M^T M - I||_F
+  double determinant = 1.0;
+};
+
+bool all_finite(const Matrix3& M);
+MatrixCheck check_rotation(const Matrix3& M);
+
+// Accept M as a rotation when it is finite, det M > 0 and
+// ||M^T M - I||_F <= tolerance; on success q is the canonical unit quaternion.
+Status quaternion_from_rotation_matrix(const Matrix3& M, double tolerance, Quaternion& q);
+
+// The rotation R maximising trace(R^T M), i.e. minimising ||R - M||_F
+// (orthogonal Procrustes): M = U S V^T, R = U diag(1, 1, det(U V^T)) V^T.
+// Accepts any finite M with det M > 0; reflections are rejected, never fixed.
+// distance, when given, receives ||R - M||_F.
+Status nearest_rotation(const Matrix3& M, Matrix3& R, double* distance = nullptr);
+
+}  // namespace rotcalc

@@ -1,0 +1,36 @@
+// Plain value types at the core's public boundary. Every order is explicit in
+// a name: quaternions are always scalar first, matrices are Eigen's (row, col).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
+
+namespace rotcalc {
+
+using Vector3 = Eigen::Vector3d;
+using Matrix3 = Eigen::Matrix3d;
+
+// q = [w, x, y, z] = [cos(theta/2), sin(theta/2) * v]; unit when it names a rotation.
+struct Quaternion {
+  double w = 1.0, x = 0.0, y = 0.0, z = 0.0;
+};
+
+// [theta, v] of chapter eq. 1.29: v a unit vector.
+struct AngleAxis {
+  double angle = 0.0;
+  Vector3 axis = Vector3::UnitX();
+};
+
+// Why a value does not name a rotation. The core reports, the faces word it.
+enum class Status : int {
+  ok = 0,
+  non_finite = 1,      // a NaN or an infinity among the inputs
+  zero_norm = 2,       // a quaternion or an axis of length 0
+  not_orthogonal = 3,  // ||R^T R - I||_F above the tolerance
+  not_proper = 4,      // det R <= 0: a reflection or a singular matrix
+  bad_sequence = 5,    // an Euler sequence that is not three axes of x, y, z
+  half_turn = 6,       // no Rodrigues (Gibbs) vector exists for theta = pi
+  bad_argument = 7,    // anything else a face should have caught
+};
+
+}  // namespace rotcalc
