@@ -77,7 +77,7 @@ Matrix3 matrix_from_quaternion(const Quaternion& q) {
   R << 1.0 - 2.0 * (yy + zz), 2.0 * (xy - wz), 2.0 * (xz + wy),  //
       2.0 * (xy + wz), 1.0 - 2.0 * (xx + zz), 2.0 * (yz - wx),   //
       2.0 * (xz - wy), 2.0 * (yz + wx), 1.0 - 2.0 * (xx + yy);
-  return R;
+  return R.array() + 0.0;  // -0.0 -> +0.0, so printed matrices show no "-0"
 }
 
 Quaternion quaternion_from_matrix(const Matrix3& R) {

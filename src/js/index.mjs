@@ -200,6 +200,9 @@ export class Rotation {
     const { degrees } = readOptions(where, options, { degrees: false });
     write(core.inIndex, check.vector(where, 'e', e, 3));
     const s = core.module.from_rotation_vectors(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
+    if (s === Status.non_finite) {
+      throw new RangeError(`${where}: the length of e overflows a double: ${describe(e)}`);
+    }
     if (s !== Status.ok) throw coreError(where, 'e', s, e);
     return readQuaternion();
   }
