@@ -1,0 +1,58 @@
+// A small static server for the calculator: `/` redirects to /web/; the page
+// loads the facade from /src/js/ and the module from /dist/. Only those three
+// folders are served. Used by ./scripts/serve and the browser tests.
+import http from 'node:http';
+import { readFile } from 'node:fs/promises';
+import { extname, join, normalize, sep } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { parseArgs } from 'node:util';
+
+const root = fileURLToPath(new URL('..', import.meta.url));
+const SERVED = ['web', 'src/js', 'dist'].map((d) => join(root, d) + sep);
+const TYPES = {
+  '.html': 'text/html; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.svg': 'image/svg+xml',
+  '.json': 'application/json',
+  '.png': 'image/png',
+};
+
+export function startServer({ port = 8000, host = '127.0.0.1' } = {}) {
+  const server = http.createServer(async (req, res) => {
+    try {
+      let path = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+      if (path === '/' || path === '/index.html' || path === '/web') {
+        res.writeHead(302, { location: '/web/' });
+        res.end();
+        return;
+      }
+      if (path.endsWith('/')) path += 'index.html';
+      const file = normalize(join(root, path));
+      if (!SERVED.some((d) => file.startsWith(d))) throw Object.assign(new Error('not served'), { code: 'ENOENT' });
+      const body = await readFile(file);
+      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-cache' });
+      res.end(body);
+    } catch (e) {
+      res.writeHead(e.code === 'ENOENT' || e.code === 'EISDIR' ? 404 : 500, { 'content-type': 'text/plain' });
+      res.end(e.code === 'ENOENT' || e.code === 'EISDIR' ? 'not found\n' : 'server error\n');
+    }
+  });
+  return new Promise((resolve, reject) => {
+    server.once('error', reject);
+    server.listen(port, host, () => resolve(server));
+  });
+}
+
+if (process.argv[1] === fileURLToPath(import.meta.url)) {
+  const { values } = parseArgs({ options: { port: { type: 'string', default: '8000' }, host: { type: 'string', default: '127.0.0.1' } } });
+  const port = Number(values.port);
+  if (!Number.isInteger(port) || port < 0 || port > 65535) {
+    console.error(`serve: --port must be an integer 0-65535, got ${values.port}`);
+    process.exit(2);
+  }
+  const server = await startServer({ port, host: values.host });
+  console.log(`rotcalc calculator: http://localhost:${server.address().port}/  (Ctrl-C to stop)`);
+}
