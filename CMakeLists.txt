@@ -75,7 +75,8 @@ else()
         target_link_options(${t} PRIVATE -fsanitize=address,undefined)
       endforeach()
     endif()
-    include(GoogleTest)
-    gtest_discover_tests(rotcalc_native_tests)
+    # One ctest entry for the whole binary: each discovered test would pay the
+    # sanitizer start-up again (700+ processes, ~45 s on 2 cores).
+    add_test(NAME rotcalc_native_tests COMMAND rotcalc_native_tests --gtest_brief=1)
   endif()
 endif()
