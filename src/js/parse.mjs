@@ -1,22 +1,238 @@
-// Text to numbers, shared by the page and the command line (one parser, no
-// copies). Strict: a field that is not a plain decimal number is an error
-// naming the text, never a silent 0 or NaN.
+// Text to numbers, shared by the page's paste box and the command line (one
+// parser, no copies). It reads what people paste from other tools: plain
+// numbers, bracketed lists, NumPy's array repr, MATLAB matrices, JSON and ROS
+// orientation blocks, with optional deg/°/rad suffixes. It never guesses
+// silently: text it cannot read is an error naming the text, and a count of
+// numbers that fits several representations comes back with the choices.
 
-const NUMBER = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
+const NUMBER_SOURCE = String.raw`[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?`;
+const NUMBER = new RegExp(`^${NUMBER_SOURCE}$`);
+const MINUS = /[\u2212\u2012\u2013\u2014\uFE63\uFF0D]/g; // typographic minus signs from documents
 
 /**
- * Parse one decimal number ("1", "-0.5", "1e-12", "+.5"). Unicode minus
- * signs are accepted (copied from documents); hex, "", "NaN" and "Infinity"
- * are not.
+ * Parse one decimal number ("1", "-0.5", "1e-12", "+.5"). Hex, "", "NaN"
+ * and "Infinity" are errors.
  * @param {string} text
  * @param {string} [name] what the number is, for the message
  * @returns {number}
  */
 export function parseNumber(text, name = 'value') {
-  const t = String(text).trim().replace(/^[\u2212\u2013]/, '-');
+  const t = String(text).trim().replace(MINUS, '-');
   if (t === '') throw new SyntaxError(`${name} is empty: enter a number`);
-  if (!NUMBER.test(t)) throw new SyntaxError(`${name} is not a number: ${JSON.stringify(String(text).slice(0, 40))}`);
+  if (!NUMBER.test(t)) throw new SyntaxError(`${name} is not a number: ${quote(text)}`);
   const x = Number(t);
-  if (!Number.isFinite(x)) throw new RangeError(`${name} is too large: ${JSON.stringify(t)}`);
+  if (!Number.isFinite(x)) throw new RangeError(`${name} is too large: ${quote(t)}`);
   return x;
+}
+
+function quote(text, max = 40) {
+  const s = String(text);
+  return JSON.stringify(s.length > max ? `${s.slice(0, max - 1)}…` : s);
+}
+
+// Numbers with an optional unit; units must follow their number.
+const TOKEN = new RegExp(`(${NUMBER_SOURCE})\\s*(deg(?:rees?)?\\b|°|rad(?:ians?)?\\b)?`, 'g');
+const PLAIN_LINE = /^[\s\d.,;eE+-]*$/;
+const KEYED = /["']?\b([wxyz])["']?\s*[:=]\s*(\S+?)\s*(?=[,}\n\r]|$)/g;
+
+/**
+ * The numbers in a pasted text, in reading order.
+ * @param {string} text
+ * @returns {{ values: number[], rows: number, format: string, degrees: boolean | null,
+ *             keys: null | Record<'w'|'x'|'y'|'z', number> }}
+ *   rows: how many rows the text laid them out in (3 for a 3x3 matrix);
+ *   degrees: true if any number carried deg/°, false if any carried rad, null if none;
+ *   keys: for keyed input (ROS, JSON objects, "x = 1"), the values by name.
+ */
+export function parseNumbers(text) {
+  if (typeof text !== 'string') throw new TypeError(`parseNumbers: text must be a string, got ${typeof text}`);
+  const raw = text.replace(MINUS, '-');
+  if (PLAIN_LINE.test(raw)) return plain(raw);
+
+  const keyed = readKeyed(raw);
+  if (keyed) return keyed;
+
+  let format = 'brackets';
+  let body = raw.trim();
+  // A leading label such as "q =", "R:", "rotvec =" (but not a unit or a number).
+  body = body.replace(/^[A-Za-z_][\w.]*\s*[:=]\s*(?=[[({\d+.-])/, '');
+  if (/^(?:np\.|numpy\.)?array\s*\(/.test(body)) {
+    format = 'numpy';
+    body = body.replace(/^(?:np\.|numpy\.)?array\s*\(/, '(').replace(/,\s*dtype\s*=\s*[\w.]+\s*(?=\)\s*$)/, '');
+  } else if (/^\[[^\]]*;/.test(body) || (/^\[/.test(body) && !body.includes(',') && /\d\s+[+-]?\.?\d/.test(body))) {
+    format = 'matlab';
+  } else if (/^[[{]/.test(body)) {
+    try {
+      JSON.parse(body);
+      format = 'json';
+    } catch { /* bracketed list, not strict JSON */ }
+  } else if (!/^[[(]/.test(body)) {
+    format = 'plain';
+  }
+
+  const values = [];
+  let degrees = null;
+  let rest = '';
+  let last = 0;
+  for (const m of body.matchAll(TOKEN)) {
+    rest += body.slice(last, m.index);
+    last = m.index + m[0].length;
+    const x = Number(m[1]);
+    if (!Number.isFinite(x)) throw new RangeError(`the number ${quote(m[1])} is too large`);
+    values.push(x);
+    if (m[2]) {
+      const isDegrees = !m[2].startsWith('rad');
+      if (degrees !== null && degrees !== isDegrees) {
+        throw new SyntaxError('the numbers mix degrees and radians: use one unit for all of them');
+      }
+      degrees = isDegrees;
+    }
+  }
+  rest += body.slice(last);
+  // What is left must be punctuation: brackets, separators, white space.
+  const stray = rest.match(/[^\s[\](){},;]+/);
+  if (stray) {
+    const word = stray[0];
+    const hint = /^(nan|inf|infinity)$/i.test(word) ? ' (a NaN or infinity names no rotation)' : '';
+    throw new SyntaxError(`cannot read ${quote(word)} in the text${hint}`);
+  }
+  if (values.length === 0) throw new SyntaxError('no numbers found in the text');
+  return { values, rows: countRows(body, format), format, degrees, keys: null };
+}
+
+function plain(raw) {
+  const values = [];
+  const lines = raw.split(/[\n;]/).filter((l) => l.trim() !== '');
+  for (const line of lines) {
+    for (const t of line.split(/[\s,]+/)) {
+      if (t === '') continue;
+      if (!NUMBER.test(t)) throw new SyntaxError(`cannot read ${quote(t)} as a number`);
+      values.push(Number(t));
+    }
+  }
+  if (values.length === 0) throw new SyntaxError('no numbers found in the text');
+  return { values, rows: Math.max(lines.length, 1), format: 'plain', degrees: null, keys: null };
+}
+
+/** ROS `orientation: {x: .., y: .., z: .., w: ..}` blocks, JSON objects, "w = 1, x = 0, ...". */
+function readKeyed(raw) {
+  const found = {};
+  let count = 0;
+  for (const m of raw.matchAll(KEYED)) {
+    const key = m[1];
+    const value = m[2].replace(/["',}]+$/, '');
+    if (key in found) throw new SyntaxError(`${key} appears twice in the text`);
+    if (!NUMBER.test(value)) throw new SyntaxError(`cannot read ${key} = ${quote(value)} as a number`);
+    found[key] = Number(value);
+    count += 1;
+  }
+  if (count < 3) return null;
+  const format = /orientation|^\s*\w+\s*:\s*$|^\s*[wxyz]\s*:/m.test(raw) && !/^\s*\{\s*"/.test(raw) ? 'ros' : /^\s*\{/.test(raw) ? 'json' : 'keyed';
+  const order = 'w' in found ? ['w', 'x', 'y', 'z'] : ['x', 'y', 'z'];
+  for (const k of order) {
+    if (!(k in found)) throw new SyntaxError(`the text names ${Object.keys(found).join(', ')} but not ${k}`);
+  }
+  return { values: order.map((k) => found[k]), rows: 1, format, degrees: null, keys: found };
+}
+
+function countRows(body, format) {
+  if (format === 'matlab') return body.split(';').filter((r) => /\d/.test(r)).length;
+  const inner = body.match(/\[[^[\]]*\]/g); // innermost bracketed lists
+  if (inner && inner.length > 1) return inner.length;
+  return body.split('\n').filter((l) => /\d/.test(l)).length || 1;
+}
+
+// JSON objects that say what they hold, such as rotcalc's own
+// {"quaternion": [w, x, y, z]} (Rotation.toJSON).
+const JSON_KEYS = {
+  quaternion: { kind: 'quaternion', scalarFirst: true }, quat: { kind: 'quaternion', scalarFirst: true },
+  wxyz: { kind: 'quaternion', scalarFirst: true }, xyzw: { kind: 'quaternion', scalarFirst: false },
+  matrix: { kind: 'matrix' }, R: { kind: 'matrix' }, rotation_matrix: { kind: 'matrix' }, dcm: { kind: 'matrix' },
+  rotvec: { kind: 'rotationVector' }, rotation_vector: { kind: 'rotationVector' }, rotationVector: { kind: 'rotationVector' },
+  euler: { kind: 'euler' }, mrp: { kind: 'mrp' }, rodrigues: { kind: 'rodrigues' }, gibbs: { kind: 'rodrigues' },
+};
+
+function namedJson(text) {
+  if (typeof text !== 'string' || !/^\s*\{/.test(text)) return null;
+  let object;
+  try {
+    object = JSON.parse(text);
+  } catch {
+    return null;
+  }
+  if (!object || typeof object !== 'object' || Array.isArray(object)) return null;
+  const keys = Object.keys(object).filter((k) => k in JSON_KEYS && Array.isArray(object[k]));
+  if (keys.length === 0) return null;
+  if (keys.length > 1) throw new SyntaxError(`the JSON holds several rotations (${keys.join(', ')}): paste one`);
+  return { ...JSON_KEYS[keys[0]], value: object[keys[0]] };
+}
+
+/** Representations by the count of numbers they take. */
+const BY_COUNT = {
+  9: [{ kind: 'matrix', label: 'rotation matrix (row-major)' }],
+  4: [
+    { kind: 'quaternion', scalarFirst: true, label: 'quaternion [w, x, y, z]' },
+    { kind: 'quaternion', scalarFirst: false, label: 'quaternion [x, y, z, w]' },
+    { kind: 'angleAxis', label: 'angle-axis [θ, vx, vy, vz]' },
+  ],
+  3: [
+    { kind: 'rotationVector', label: 'rotation vector θ·v' },
+    { kind: 'euler', label: 'Euler angles' },
+    { kind: 'mrp', label: 'modified Rodrigues parameters' },
+    { kind: 'rodrigues', label: 'Rodrigues (Gibbs) vector' },
+  ],
+};
+const COUNT = { matrix: 9, quaternion: 4, angleAxis: 4, rotationVector: 3, euler: 3, mrp: 3, rodrigues: 3 };
+
+/**
+ * Read a pasted rotation.
+ * @param {string} text
+ * @param {{ kind?: string, scalarFirst?: boolean }} [hint] what the caller
+ *   already knows (the CLI's input kind, a quaternion order the user chose)
+ * @returns {{ values: number[], format: string, degrees: boolean | null,
+ *             kind: string | null, scalarFirst: boolean | null,
+ *             choices: Array<{ kind: string, scalarFirst?: boolean, label: string }> }}
+ *   kind is null when the text fits several representations: `choices` lists
+ *   them and the caller asks. For quaternions, values are as written and
+ *   scalarFirst says their order.
+ */
+export function parseRotationText(text, hint = {}) {
+  const named = namedJson(text);
+  if (named) {
+    if (hint.kind && hint.kind !== named.kind) {
+      throw new SyntaxError(`the text holds a ${named.kind}, not a ${hint.kind}`);
+    }
+    return parseRotationText(JSON.stringify(named.value), { scalarFirst: named.scalarFirst, ...hint, kind: named.kind });
+  }
+  const parsed = parseNumbers(text);
+  const n = parsed.values.length;
+  const result = { values: parsed.values, format: parsed.format, degrees: parsed.degrees, kind: null, scalarFirst: null, choices: [] };
+
+  if (parsed.keys) {
+    if (n === 4) {
+      // Named components fix the order; values are returned as [w, x, y, z].
+      return { ...result, kind: 'quaternion', scalarFirst: true, choices: [BY_COUNT[4][0]] };
+    }
+    result.choices = BY_COUNT[3];
+  } else {
+    result.choices = BY_COUNT[n] ?? [];
+  }
+
+  if (hint.kind) {
+    const want = COUNT[hint.kind];
+    if (!want) throw new TypeError(`parseRotationText: unknown kind ${quote(hint.kind)}`);
+    if (want !== n) {
+      throw new SyntaxError(`a ${hint.kind} takes ${want} numbers, but the text has ${n}`);
+    }
+    const scalarFirst = hint.kind === 'quaternion' ? (hint.scalarFirst ?? null) : null;
+    return { ...result, kind: hint.kind, scalarFirst, choices: result.choices.filter((c) => c.kind === hint.kind) };
+  }
+  if (result.choices.length === 0) {
+    throw new SyntaxError(`found ${n} number${n === 1 ? '' : 's'}; a rotation takes 9 (matrix), 4 (quaternion or angle-axis) or 3 (rotation vector or Euler angles)`);
+  }
+  if (n === 9) return { ...result, kind: 'matrix' };
+  if (n === 4 && hint.scalarFirst !== undefined) {
+    return { ...result, kind: 'quaternion', scalarFirst: hint.scalarFirst, choices: result.choices.filter((c) => c.kind === 'quaternion' && c.scalarFirst === hint.scalarFirst) };
+  }
+  return result; // ambiguous: the caller asks which of result.choices
 }

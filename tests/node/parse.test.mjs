@@ -1,0 +1,95 @@
+// The shared text parser (page paste box and CLI): every format people paste.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { parseNumber, parseNumbers, parseRotationText as read } from '../../src/js/parse.mjs';
+
+const RZ90 = [0, -1, 0, 1, 0, 0, 0, 0, 1];
+
+test('parseNumber is strict', () => {
+  assert.equal(parseNumber(' -1.5e-3 '), -1.5e-3);
+  assert.equal(parseNumber('+.5'), 0.5);
+  assert.equal(parseNumber('\u22120.25'), -0.25); // typographic minus
+  for (const bad of ['', '0x10', 'NaN', 'Infinity', '1,5', '1 2', 'abc']) {
+    assert.throws(() => parseNumber(bad, 'w'), (e) => e instanceof SyntaxError && /^w is/.test(e.message), bad);
+  }
+  assert.throws(() => parseNumber('1e999'), RangeError);
+});
+
+test('plain numbers with any separators', () => {
+  for (const t of ['0 -1 0 1 0 0 0 0 1', '0,-1,0,1,0,0,0,0,1', '0 -1 0\n1 0 0\n0 0 1\n', '0 -1 0; 1 0 0; 0 0 1']) {
+    const r = read(t);
+    assert.equal(r.kind, 'matrix', t);
+    assert.deepEqual(r.values, RZ90, t);
+  }
+  assert.equal(parseNumbers('0 -1 0\n1 0 0\n0 0 1').rows, 3);
+});
+
+test('bracketed lists, NumPy repr, MATLAB, JSON', () => {
+  const texts = {
+    brackets: '[[0, -1, 0], [1, 0, 0], [0, 0, 1]]',
+    numpy: 'array([[ 0., -1.,  0.],\n       [ 1.,  0.,  0.],\n       [ 0.,  0.,  1.]])',
+    matlab: '[0 -1 0; 1 0 0; 0 0 1]',
+    json: '{"matrix": [[0, -1, 0], [1, 0, 0], [0, 0, 1]]}',
+  };
+  for (const [format, t] of Object.entries(texts)) {
+    const r = read(t);
+    assert.equal(r.kind, 'matrix', format);
+    assert.deepEqual(r.values, RZ90, format);
+  }
+  assert.equal(read('R = [1 0 0; 0 1 0; 0 0 1]').format, 'matlab');
+  assert.equal(read('np.array([0.1, 0.2, 0.3])').format, 'numpy');
+  assert.deepEqual(read('array([0.1, 0.2, 0.3], dtype=float32)').values, [0.1, 0.2, 0.3]);
+  assert.equal(parseNumbers(texts.numpy).rows, 3);
+  // rotcalc's own JSON reads back, order included.
+  const own = read('{"quaternion": [0.5, 0.5, 0.5, 0.5]}');
+  assert.equal(own.kind, 'quaternion');
+  assert.equal(own.scalarFirst, true);
+  assert.equal(read('{"xyzw": [0, 0, 0, 1]}').scalarFirst, false);
+});
+
+test('ROS orientation blocks and keyed components fix the quaternion order', () => {
+  for (const t of [
+    'orientation:\n  x: 0.0\n  y: 0.0\n  z: 0.7071068\n  w: 0.7071068',
+    'pose:\n  orientation: {x: 0.0, y: 0.0, z: 0.7071068, w: 0.7071068}',
+    '{"x": 0, "y": 0, "z": 0.7071068, "w": 0.7071068}',
+    'w = 0.7071068, x = 0, y = 0, z = 0.7071068',
+  ]) {
+    const r = read(t);
+    assert.equal(r.kind, 'quaternion', t);
+    assert.equal(r.scalarFirst, true, t);
+    assert.deepEqual(r.values, [0.7071068, 0, 0, 0.7071068], t);
+  }
+  assert.equal(read('orientation:\n  x: 0\n  y: 0\n  z: 1\n  w: 0').format, 'ros');
+  assert.throws(() => read('x: 1\ny: 2\nx: 3\nw: 4'), /x appears twice/);
+  assert.throws(() => read('x: 1\ny: 2\nw: 4'), /not z/);
+});
+
+test('deg / ° / rad suffixes', () => {
+  assert.equal(read('30deg 20° 10 deg').degrees, true);
+  assert.equal(read('90°, 0°, 0°').degrees, true);
+  assert.equal(read('1.2 rad, 0 rad, 0.1rad').degrees, false);
+  assert.equal(read('1 2 3').degrees, null);
+  assert.throws(() => read('90° 1 rad 0'), /mix degrees and radians/);
+});
+
+test('ambiguous counts come back with the choices, and a hint settles them', () => {
+  const four = read('0 0 0 1');
+  assert.equal(four.kind, null);
+  assert.deepEqual(four.choices.map((c) => c.label), ['quaternion [w, x, y, z]', 'quaternion [x, y, z, w]', 'angle-axis [θ, vx, vy, vz]']);
+  const three = read('0.1 0.2 0.3');
+  assert.equal(three.kind, null);
+  assert.ok(three.choices.some((c) => c.kind === 'rotationVector') && three.choices.some((c) => c.kind === 'euler'));
+  assert.equal(read('0 0 0 1', { scalarFirst: false }).kind, 'quaternion');
+  assert.equal(read('0 0 0 1', { kind: 'quaternion', scalarFirst: false }).scalarFirst, false);
+  assert.equal(read('0.1 0.2 0.3', { kind: 'euler' }).kind, 'euler');
+});
+
+test('errors name the text', () => {
+  assert.throws(() => read('1 2 abc'), /cannot read "abc"/);
+  assert.throws(() => read('nan 0 0 1'), /cannot read "nan".*NaN or infinity/);
+  assert.throws(() => read('1 2'), /found 2 numbers; a rotation takes 9/);
+  assert.throws(() => read(''), /no numbers/);
+  assert.throws(() => read('1 0 0', { kind: 'quaternion' }), /a quaternion takes 4 numbers, but the text has 3/);
+  assert.throws(() => read('{"matrix": [1,0,0,0,1,0,0,0,1]}', { kind: 'quaternion' }), /holds a matrix, not a quaternion/);
+  assert.throws(() => parseNumbers(5), TypeError);
+});
