@@ -10,6 +10,8 @@
 // Exit status: 0 success, 1 bad input (text that names no rotation), 2 usage
 // errors (unknown option, kind or target, missing values).
 import { once } from 'node:events';
+import { realpathSync } from 'node:fs';
+import { pathToFileURL } from 'node:url';
 import { parseArgs } from 'node:util';
 import { init, version } from './index.mjs';
 import { parseRotationText } from './parse.mjs';
@@ -484,6 +486,13 @@ async function convertStream(lib, input, fields, flags, io) {
     const parts = (rest + chunk).split('\n');
     rest = parts.pop();
     for (const line of parts) await take(line);
+    // Whatever has arrived is converted now: lines typed or piped in slowly
+    // come back as they come, not only when a chunk is full.
+    if (pending.length > 0) {
+      const lines = pending;
+      pending = [];
+      await flush(lines);
+    }
   }
   if (rest !== '') await take(rest);
   await flush(pending);
@@ -572,9 +581,14 @@ export async function main(argv, io) {
   }
 }
 
-// Quietly stop when the reader goes away (rotcalc ... | head).
-process.stdout.on('error', (e) => {
-  if (e.code === 'EPIPE') process.exit(process.exitCode ?? 0);
-  throw e;
-});
-process.exitCode = await main(process.argv.slice(2), process);
+// Run when this file is the program (node cli.mjs, the npm bin link, npx),
+// not when a test imports main().
+const entry = process.argv[1] ? pathToFileURL(realpathSync(process.argv[1])).href : '';
+if (entry === import.meta.url) {
+  // Quietly stop when the reader goes away (rotcalc ... | head).
+  process.stdout.on('error', (e) => {
+    if (e.code === 'EPIPE') process.exit(process.exitCode ?? 0);
+    throw e;
+  });
+  process.exitCode = await main(process.argv.slice(2), process);
+}
