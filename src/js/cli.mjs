@@ -150,7 +150,10 @@ function inputKind(word, flags) {
   const lower = word.toLowerCase();
   if (lower.startsWith('euler')) {
     const seq = sequenceOf(word, 'input kind');
-    return { name: `euler:${seq}`, parse: 'euler', seq, angles: true, build: (R, v, o) => R.fromEuler(seq, v, o) };
+    return {
+      name: `euler:${seq}`, parse: 'euler', seq, angles: true, width: 3,
+      build: (R, v, o) => R.fromEuler(seq, v, o), batch: (RA, flat, o) => RA.fromEuler(seq, flat, o),
+    };
   }
   const kind = INPUT_NAMES[lower];
   if (!kind) {
@@ -159,15 +162,25 @@ function inputKind(word, flags) {
   const matrixOptions = { orthonormalize: Boolean(flags.orthonormalize), tolerance: flags.toleranceValue };
   switch (kind) {
     case 'quaternion':
-      return { name: 'quaternion', parse: 'quaternion', angles: false, build: (R, v, o) => R.fromQuaternion(v, { scalarFirst: o.scalarFirst }) };
+      return {
+        name: 'quaternion', parse: 'quaternion', angles: false, width: 4,
+        build: (R, v, o) => R.fromQuaternion(v, { scalarFirst: o.scalarFirst }),
+        batch: (RA, flat, o) => RA.fromQuaternions(flat, { scalarFirst: o.scalarFirst }),
+      };
     case 'matrix':
-      return { name: 'matrix', parse: 'matrix', angles: false, build: (R, v) => R.fromMatrix(v, matrixOptions) };
+      return {
+        name: 'matrix', parse: 'matrix', angles: false, width: 9,
+        build: (R, v) => R.fromMatrix(v, matrixOptions), batch: (RA, flat) => RA.fromMatrices(flat, matrixOptions),
+      };
     case 'angleAxis':
       return { name: 'angle-axis', parse: 'angleAxis', angles: true, build: (R, v, o) => R.fromAngleAxis(v[0], [v[1], v[2], v[3]], o) };
     case 'axisAngle':
       return { name: 'axis-angle', parse: 'angleAxis', angles: true, build: (R, v, o) => R.fromAngleAxis(v[3], [v[0], v[1], v[2]], o) };
     case 'rotationVector':
-      return { name: 'rotvec', parse: 'rotationVector', angles: true, build: (R, v, o) => R.fromRotationVector(v, o) };
+      return {
+        name: 'rotvec', parse: 'rotationVector', angles: true, width: 3,
+        build: (R, v, o) => R.fromRotationVector(v, o), batch: (RA, flat, o) => RA.fromRotationVectors(flat, o),
+      };
     default:
       return { name: 'auto', parse: null, angles: null, matrixOptions };
   }
@@ -255,6 +268,7 @@ function target(id, ctx) {
       return {
         key: scalarFirst ? 'quaternion' : 'xyzw', label: `quaternion [${order.join(', ')}]`, angles: false,
         columns: order.map((c) => `q${c}`), row, json: row, block: (r) => ({ rows: [row(r)] }),
+        batch: (rs) => rs.toQuaternions({ scalarFirst }),
       };
     }
     case 'matrix':
@@ -262,6 +276,7 @@ function target(id, ctx) {
         key: 'matrix', label: 'matrix R (rows; v\' = R v)', angles: false,
         columns: ['r00', 'r01', 'r02', 'r10', 'r11', 'r12', 'r20', 'r21', 'r22'],
         row: (r) => r.toMatrix().flat(), json: (r) => r.toMatrix(), block: (r) => ({ rows: r.toMatrix() }),
+        batch: (rs) => rs.toMatrices(),
       };
     case 'angle-axis':
     case 'axis-angle': {
@@ -292,6 +307,7 @@ function target(id, ctx) {
       return {
         key: 'rotation_vector', label: `rotation vector θ·v (${unit})`, angles: true,
         columns: ['ex', 'ey', 'ez'], row, json: row, block: (r) => ({ rows: [row(r)] }),
+        batch: (rs) => rs.toRotationVectors(d),
       };
     }
     default: { // euler:SEQ
@@ -301,6 +317,7 @@ function target(id, ctx) {
         key: `euler_${seq}`, label: `euler ${seq} (${intrinsic ? 'intrinsic' : 'extrinsic'}, ${unit})`, angles: true,
         columns: [1, 2, 3].map((k) => `${seq}_${k}`),
         row: (r) => r.toEuler(seq, d).angles,
+        batch: (rs) => rs.toEuler(seq, d),
         json: (r) => r.toEuler(seq, d),
         block: (r) => { const e = r.toEuler(seq, d); return { rows: [e.angles], note: e.gimbalLock ? 'gimbal lock: the middle angle is at its singular value' : undefined }; },
       };
@@ -380,23 +397,50 @@ function jsonObject(fields, r, degrees) {
   return object;
 }
 
-/** A printer for one output format: header() and line(r) (a rotation's output). */
+/**
+ * The rows of many rotations (a RotationArray, or an array of Rotation):
+ * each field's numbers by its batch exporter when there is one (one call
+ * for the whole chunk), else rotation by rotation.
+ */
+function* rowsOf(fields, rotations) {
+  const many = !Array.isArray(rotations);
+  const columns = fields.map((f) => (many && f.batch ? f.batch(rotations) : null));
+  for (let i = 0; i < rotations.length; ++i) {
+    const r = columns.every((c) => c) ? null : rotations.at(i);
+    yield fields.map((f, k) => {
+      const width = f.columns.length;
+      return columns[k] ? Array.from(columns[k].subarray(i * width, (i + 1) * width)) : f.row(r);
+    });
+  }
+}
+
+/**
+ * A printer for one output format: header(), line(r) (one rotation's
+ * output) and lines(rotations) (one line per rotation, for stdin mode).
+ */
 function printer(fields, flags, single) {
   const format = flags.formatValue;
   if (format === 'json') {
+    const line = (r) => `${jsonText(jsonObject(fields, r, Boolean(flags.degrees)), flags.precisionValue, single)}\n`;
     return {
       header: () => '',
-      line: (r) => `${jsonText(jsonObject(fields, r, Boolean(flags.degrees)), flags.precisionValue, single)}\n`,
+      line,
+      lines: (rotations) => { let out = ''; for (let i = 0; i < rotations.length; ++i) out += line(rotations.at(i)); return out; },
     };
   }
   const header = () => (flags.header ? `${fields.flatMap((f) => f.columns).join(format === 'csv' ? ',' : ' ')}\n` : '');
+  const rowPrinter = (formatRow) => ({
+    header,
+    line: (r) => formatRow(fields.map((f) => f.row(r))),
+    lines: (rotations) => { let out = ''; for (const groups of rowsOf(fields, rotations)) out += formatRow(groups); return out; },
+  });
   if (format === 'csv') {
     const fmt = numberFormat(flags.precisionValue);
-    return { header, line: (r) => `${fields.flatMap((f) => f.row(r)).map((x) => (x === null ? '' : fmt(x))).join(',')}\n` };
+    return rowPrinter((groups) => `${groups.flat().map((x) => (x === null ? '' : fmt(x))).join(',')}\n`);
   }
   const fmt = numberFormat(flags.precisionValue ?? 10);
   if (!single || flags.header) {
-    return { header, line: (r) => `${fields.flatMap((f) => textRow(f.row(r), fmt)).join(' ')}\n` };
+    return rowPrinter((groups) => `${groups.flatMap((g) => textRow(g, fmt)).join(' ')}\n`);
   }
   // One rotation as text: a labelled block per representation.
   const width = Math.max(...fields.map((f) => f.label.length)) + 2;
@@ -443,23 +487,56 @@ async function convertStream(lib, input, fields, flags, io) {
     return null;
   };
 
+  // The options of a line whose text names no unit and no quaternion order.
+  const plainOptions = JSON.stringify(input.angles ? { degrees: Boolean(flags.degrees) } : { scalarFirst: !flags['scalar-last'] });
+
   // Read, build and print one chunk of lines.
   const flush = async (lines) => {
-    const rotations = [];
+    const readings = [];
     let stop = null;
     for (const { number, text } of lines) {
       try {
-        rotations.push(buildRotation(Rotation, readRotation(text, input, flags)));
+        readings.push({ number, reading: readRotation(text, input, flags) });
       } catch (e) {
         if (!(e instanceof InputError)) throw e;
         stop = bad(number, e.message);
         if (stop) break;
       }
     }
-    let text = '';
-    for (const r of rotations) text += out.line(r);
+    // The fast path: the chunk's numbers in one typed array, one RotationArray
+    // call. It needs every line in the same units and order; on any error
+    // the slow path below finds the line to name.
+    let rotations = null;
+    if (RotationArray && input.batch && readings.length > 0
+        && readings.every(({ reading }) => JSON.stringify(reading.options) === plainOptions)) {
+      const flat = new Float64Array(input.width * readings.length);
+      readings.forEach(({ reading }, i) => flat.set(reading.values, i * input.width));
+      try {
+        rotations = input.batch(RotationArray, flat, readings[0].reading.options);
+      } catch (e) {
+        if (!(e instanceof RangeError || e instanceof TypeError)) throw e;
+      }
+    }
+    if (!rotations) {
+      // One Rotation per line: lines that disagree in units, kinds without a
+      // batch constructor (angle-axis, auto), and finding a bad line.
+      const list = [];
+      for (const { number, reading } of readings) {
+        try {
+          list.push(buildRotation(Rotation, reading));
+        } catch (e) {
+          if (!(e instanceof InputError)) throw e;
+          const error = bad(number, e.message);
+          if (error) {
+            stop = error; // an earlier line than a parse error after it
+            break;
+          }
+        }
+      }
+      rotations = RotationArray ? RotationArray.fromRotations(list) : list;
+    }
     converted += rotations.length;
-    await write(text); // the lines before a bad one are printed before it stops
+    await write(out.lines(rotations)); // the lines before a bad one are printed before it stops
     if (stop) throw stop;
     if (progress.on && lineNumber > PROGRESS_AFTER) {
       io.stderr.write(`\rrotcalc: ${lineNumber} lines read, ${converted} converted`);
@@ -498,7 +575,6 @@ async function convertStream(lib, input, fields, flags, io) {
   await flush(pending);
   if (progress.shown) io.stderr.write('\n');
   if (skipped > 0) io.stderr.write(`rotcalc: skipped ${skipped} bad line${skipped === 1 ? '' : 's'}, converted ${converted}\n`);
-  void RotationArray;
 }
 
 // ---------------------------------------------------------------- main
