@@ -365,11 +365,14 @@ test('--help shows usage with the examples; --version prints the package version
 
 test('stdin: one rotation per line; blank lines, # comments, CRLF and a last line without newline', async () => {
   const input = '# yaw angles\n0 0 0.5\n\n  0 0 -0.5  \r\n[0, 0, 1]';
-  const [csv, text, jsonLines] = await Promise.all([
+  const [mixed, csv, text, jsonLines] = await Promise.all([
+    // A line may name its own units (then the chunk is read line by line).
+    ok(['euler:ZYX', '-', '--to', 'rotvec', '--format', 'csv'], '90deg 0 0\n1.5707963267948966 0 0\n[0, 0, 90°]\n'),
     ok(['rotvec', '-', '--to', 'euler:ZYX', '--format', 'csv'], input),
     ok(['quat', '-', '--to', 'rotvec'], '1 0 0 0\n0 0 0 1\n'),
     ok(['quat', '-', '--to', 'quat', '--json'], '1 0 0 0\n0 0 0 -2\n'),
   ]);
+  assertClose(csvRows(mixed), [[0, 0, Math.PI / 2], [0, 0, Math.PI / 2], [Math.PI / 2, 0, 0]], 1e-15);
   assertClose(csvRows(csv), [[0.5, 0, 0], [-0.5, 0, 0], [1, 0, 0]], 1e-15);
   // Text rows and JSON Lines.
   assert.equal(text, '0 0 0\n0 0 3.141592654\n');
