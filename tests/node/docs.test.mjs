@@ -191,3 +191,20 @@ test('every `$ rotcalc` command in a ```console block prints what the documentat
     rmSync(dir, { recursive: true, force: true });
   }
 });
+
+test('the links between README.md and docs/API.md point at headings that exist', () => {
+  // GitHub's heading anchors: lower case, punctuation dropped, spaces to '-'.
+  const slug = (heading) => heading.trim().toLowerCase().replace(/[^\p{L}\p{N}\s_-]/gu, '').replace(/\s/g, '-');
+  const anchors = (file) => new Set([...readFileSync(join(root, file), 'utf8').matchAll(/^#+\s+(.+)$/gm)].map((m) => slug(m[1])));
+  const missing = [];
+  for (const file of DOCS) {
+    const text = readFileSync(join(root, file), 'utf8').replace(/^```[\s\S]*?^```/gm, '');
+    for (const [, target, anchor] of text.matchAll(/\]\(([^)#\s]*)(?:#([^)\s]+))?\)/g)) {
+      if (/^[a-z]+:/.test(target)) continue; // an external address
+      const path = target ? join(file, '..', target) : file;
+      if (!existsSync(join(root, path))) missing.push(`${file}: ${target} does not exist`);
+      else if (anchor && path.endsWith('.md') && !anchors(path).has(anchor)) missing.push(`${file}: ${target}#${anchor} names no heading`);
+    }
+  }
+  assert.deepEqual(missing, []);
+});
