@@ -3,9 +3,15 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "core/align.hpp"
 #include "core/angle_axis.hpp"
+#include "core/interpolation.hpp"
+#include "core/lie.hpp"
 #include "core/matrix.hpp"
+#include "core/mean.hpp"
+#include "core/mrp.hpp"
 #include "core/quaternion.hpp"
+#include "core/random.hpp"
 #include "core/rotation_vector.hpp"
 
 namespace rotcalc {
@@ -195,6 +201,238 @@ void angle_between(const double* a, std::size_t a_stride, const double* b, std::
                    std::size_t n, double scale, double* out) {
   for (std::size_t i = 0; i < n; ++i)
     out[i] = angle_between(load(a + a_stride * i), load(b + b_stride * i)) / scale;
+}
+
+// ---- The remaining representations and the operations (issue 5) ----------
+
+BatchResult from_mrp(const double* in, std::size_t n, double* q) {
+  for (std::size_t i = 0; i < n; ++i) {
+    Quaternion r;
+    const Status s = quaternion_from_mrp(load3(in + 3 * i), r);
+    if (s != Status::ok) return fail(s, i);
+    store(r, q + 4 * i);
+  }
+  return {};
+}
+
+void to_mrp(const double* q, std::size_t n, double* out) {
+  for (std::size_t i = 0; i < n; ++i) store3(mrp_from_quaternion(load(q + 4 * i)), out + 3 * i);
+}
+
+BatchResult from_rodrigues(const double* in, std::size_t n, double* q) {
+  for (std::size_t i = 0; i < n; ++i) {
+    Quaternion r;
+    const Status s = quaternion_from_rodrigues(load3(in + 3 * i), r);
+    if (s != Status::ok) return fail(s, i);
+    store(r, q + 4 * i);
+  }
+  return {};
+}
+
+BatchResult to_rodrigues(const double* q, std::size_t n, double* out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    Vector3 g;
+    const Status s = rodrigues_from_quaternion(load(q + 4 * i), g);
+    if (s != Status::ok) return fail(s, i);
+    store3(g, out + 3 * i);
+  }
+  return {};
+}
+
+void to_euler_alternative(const EulerSequence& seq, const double* q, std::size_t n, double scale,
+                          double* out, double* gimbal_lock) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const EulerAngles e = alternative_euler(seq, euler_from_quaternion(seq, load(q + 4 * i)));
+    store3(e.angles / scale, out + 3 * i);
+    if (gimbal_lock) gimbal_lock[i] = e.gimbal_lock ? 1.0 : 0.0;
+  }
+}
+
+void magnitudes(const double* q, std::size_t n, double scale, double* out) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = angle_axis_from_quaternion(load(q + 4 * i)).angle / scale;
+}
+
+BatchResult power(const double* q, std::size_t q_stride, const double* t, std::size_t t_stride,
+                  std::size_t n, double* out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    Quaternion r;
+    const Status s = power(load(q + q_stride * i), t[t_stride * i], r);
+    if (s != Status::ok) return fail(s, i);
+    store(r, out + 4 * i);
+  }
+  return {};
+}
+
+BatchResult slerp(const double* a, std::size_t a_stride, const double* b, std::size_t b_stride,
+                  const double* t, std::size_t t_stride, std::size_t n, double* out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    Quaternion r;
+    const Status s = slerp(load(a + a_stride * i), load(b + b_stride * i), t[t_stride * i], r);
+    if (s != Status::ok) return fail(s, i);
+    store(r, out + 4 * i);
+  }
+  return {};
+}
+
+namespace {
+MeanSums load_mean(const double* p) {
+  MeanSums m;
+  m.scale = p[0];
+  for (int k = 0; k < 10; ++k) m.m[k] = p[1 + k];
+  return m;
+}
+
+AlignmentSums load_align(const double* p) {
+  AlignmentSums S;
+  S.weight_scale = p[0], S.a_scale = p[1], S.b_scale = p[2], S.weight_sum = p[3], S.count = p[4];
+  S.Bs = Eigen::Map<const RowMajor3>(p + 5);
+  return S;
+}
+
+void store_align(const AlignmentSums& S, double* p) {
+  p[0] = S.weight_scale, p[1] = S.a_scale, p[2] = S.b_scale, p[3] = S.weight_sum, p[4] = S.count;
+  Eigen::Map<RowMajor3>(p + 5) = S.Bs;
+}
+}  // namespace
+
+BatchResult mean_accumulate(const double* q, const double* weights, std::size_t n, double* sums) {
+  MeanSums m = load_mean(sums);
+  BatchResult r;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double w = weights ? weights[i] : 1.0;
+    const Status s = add_to_mean(m, load(q + 4 * i), w);
+    if (s != Status::ok) {
+      r = fail(s, i, w);
+      break;
+    }
+  }
+  sums[0] = m.scale;
+  for (int k = 0; k < 10; ++k) sums[1 + k] = m.m[k];
+  return r;
+}
+
+BatchResult mean_finish(const double* sums, double* q) {
+  Quaternion r;
+  const Status s = chordal_mean(load_mean(sums), r);
+  if (s != Status::ok) return fail(s, 0);
+  store(r, q);
+  return {};
+}
+
+BatchResult align_accumulate(const double* a, const double* b, const double* weights,
+                             std::size_t n, double* sums) {
+  AlignmentSums S = load_align(sums);
+  BatchResult r;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double w = weights ? weights[i] : 1.0;
+    const Status s = add_pair(S, load3(a + 3 * i), load3(b + 3 * i), w);
+    if (s != Status::ok) {
+      r = fail(s, i, w);
+      break;
+    }
+  }
+  store_align(S, sums);
+  return r;
+}
+
+BatchResult align_solve(const double* sums, double* out) {
+  Alignment A;
+  const Status s = solve_alignment(load_align(sums), A);
+  if (s != Status::ok) return fail(s, 0);
+  store(A.rotation, out);
+  out[4] = A.determined ? 1.0 : 0.0;
+  out[5] = A.has_sensitivity ? 1.0 : 0.0;
+  Eigen::Map<RowMajor3>(out + 6) = A.sensitivity;
+  return {};
+}
+
+void align_residuals(const double* a, const double* b, const double* weights, std::size_t n,
+                     const double* q, double* sums) {
+  const AlignmentSums S = load_align(sums);
+  const Quaternion r = load(q);
+  double residual = sums[14];
+  for (std::size_t i = 0; i < n; ++i)
+    add_residual(S, r, load3(a + 3 * i), load3(b + 3 * i), weights ? weights[i] : 1.0, residual);
+  sums[14] = residual;
+}
+
+double align_rmsd(const double* sums) { return rmsd(load_align(sums), sums[14]); }
+
+BatchResult from_two_vectors(const double* from, std::size_t from_stride, const double* to,
+                             std::size_t to_stride, std::size_t n, double* q) {
+  for (std::size_t i = 0; i < n; ++i) {
+    Quaternion r;
+    int which = 0;
+    const Status s =
+        rotation_between_vectors(load3(from + from_stride * i), load3(to + to_stride * i), r, &which);
+    if (s != Status::ok) return fail(s, i, which);
+    store(r, q + 4 * i);
+  }
+  return {};
+}
+
+void random_quaternions(std::uint64_t seed, std::uint64_t first, std::size_t n, double* q) {
+  for (std::size_t i = 0; i < n; ++i) store(random_quaternion(seed, first + i), q + 4 * i);
+}
+
+BatchResult nearest_rotations(const double* m, std::size_t n, double scale, double* q,
+                              double* distance, double* angle) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const Matrix3 M = Eigen::Map<const RowMajor3>(m + 9 * i);
+    NearestRotation r;
+    const Status s = nearest_rotation(M, r);
+    if (s != Status::ok) {
+      const MatrixCheck c = all_finite(M) ? check_rotation(M) : MatrixCheck{NAN, NAN};
+      return fail(s, i, c.orthogonality_error, c.determinant);
+    }
+    store(quaternion_from_matrix(r.rotation), q + 4 * i);
+    if (distance) distance[i] = r.distance;
+    if (angle) angle[i] = r.angle / scale;
+  }
+  return {};
+}
+
+void hat(const double* e, std::size_t n, double* out) {
+  for (std::size_t i = 0; i < n; ++i) Eigen::Map<RowMajor3>(out + 9 * i) = hat(load3(e + 3 * i));
+}
+
+void vee(const double* m, std::size_t n, double* out) {
+  for (std::size_t i = 0; i < n; ++i)
+    store3(vee(Matrix3(Eigen::Map<const RowMajor3>(m + 9 * i))), out + 3 * i);
+}
+
+BatchResult exp_map(const double* e, std::size_t n, double* out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    Matrix3 R;
+    const Status s = exp_map(load3(e + 3 * i), R);
+    if (s != Status::ok) return fail(s, i);
+    Eigen::Map<RowMajor3>(out + 9 * i) = R;
+  }
+  return {};
+}
+
+BatchResult log_map(const double* m, std::size_t n, double tolerance, double* out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const Matrix3 M = Eigen::Map<const RowMajor3>(m + 9 * i);
+    Vector3 e;
+    const Status s = log_map(M, tolerance, e);
+    if (s != Status::ok) {
+      const MatrixCheck c = all_finite(M) ? check_rotation(M) : MatrixCheck{NAN, NAN};
+      return fail(s, i, c.orthogonality_error, c.determinant);
+    }
+    store3(e, out + 3 * i);
+  }
+  return {};
+}
+
+BatchResult jacobians(JacobianKind kind, const double* e, std::size_t n, double* out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    Matrix3 J;
+    const Status s = jacobian(kind, load3(e + 3 * i), J);
+    if (s != Status::ok) return fail(s, i);
+    Eigen::Map<RowMajor3>(out + 9 * i) = J;
+  }
+  return {};
 }
 
 }  // namespace rotcalc

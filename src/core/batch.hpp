@@ -8,8 +8,10 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "core/euler.hpp"
+#include "core/lie.hpp"
 #include "core/types.hpp"
 
 namespace rotcalc {
@@ -52,5 +54,76 @@ void apply(const double* q, std::size_t q_stride, const double* v, std::size_t v
            std::size_t n, bool inverse, double* out);
 void angle_between(const double* a, std::size_t a_stride, const double* b, std::size_t b_stride,
                    std::size_t n, double scale, double* out);
+
+// ---- The remaining representations and the operations (issue 5) ----------
+// Modified Rodrigues parameters and Rodrigues (Gibbs) vectors: 3 doubles each
+// (see mrp.hpp). to_rodrigues stops with Status::half_turn at the first
+// half turn.
+BatchResult from_mrp(const double* in, std::size_t n, double* q);
+void to_mrp(const double* q, std::size_t n, double* out);
+BatchResult from_rodrigues(const double* in, std::size_t n, double* q);
+BatchResult to_rodrigues(const double* q, std::size_t n, double* out);
+
+// The second Euler solution (alternative_euler in euler.hpp); layout as to_euler.
+void to_euler_alternative(const EulerSequence& seq, const double* q, std::size_t n, double scale,
+                          double* out, double* gimbal_lock);
+
+// The rotation angle in [0, pi], divided by scale.
+void magnitudes(const double* q, std::size_t n, double scale, double* out);
+
+// q^t and slerp(a, b, t) (interpolation.hpp), t one double per element;
+// strides as for multiply (0 broadcasts one value; 4 for quaternions, 1 for t).
+BatchResult power(const double* q, std::size_t q_stride, const double* t, std::size_t t_stride,
+                  std::size_t n, double* out);
+BatchResult slerp(const double* a, std::size_t a_stride, const double* b, std::size_t b_stride,
+                  const double* t, std::size_t t_stride, std::size_t n, double* out);
+
+// The chordal mean (mean.hpp) over any number of calls: `sums` holds
+// mean_sums_size doubles [scale, M's upper triangle (10)], all 0 to start.
+// weights may be null (all 1). Status::non_finite / ::bad_argument (w < 0)
+// at the first bad weight; mean_finish: Status::zero_norm without any
+// positive weight.
+constexpr std::size_t mean_sums_size = 11;
+BatchResult mean_accumulate(const double* q, const double* weights, std::size_t n, double* sums);
+BatchResult mean_finish(const double* sums, double* q);
+
+// Vector alignment (align.hpp) over any number of calls. a and b: 3 doubles
+// per pair; weights may be null (all 1). `sums` holds align_sums_size
+// doubles, all 0 to start: [weight_scale, a_scale, b_scale, weight_sum,
+// count, Bs (9, row-major), residual].
+// 1. align_accumulate over all pairs (Status::non_finite / ::bad_argument
+//    at the first bad pair or weight);
+// 2. align_solve: out = [q (4), determined, has_sensitivity, sensitivity (9,
+//    row-major)], 15 doubles; Status::zero_norm when B = 0;
+// 3. align_residuals over all pairs again with that q, then align_rmsd.
+constexpr std::size_t align_sums_size = 15;
+BatchResult align_accumulate(const double* a, const double* b, const double* weights,
+                             std::size_t n, double* sums);
+BatchResult align_solve(const double* sums, double* out);
+void align_residuals(const double* a, const double* b, const double* weights, std::size_t n,
+                     const double* q, double* sums);
+double align_rmsd(const double* sums);
+
+// The least-angle rotation taking each `from` to its `to` (3 doubles each;
+// strides 0 or 3). On error detail[0] is 0 when `from` is bad, 1 for `to`.
+BatchResult from_two_vectors(const double* from, std::size_t from_stride, const double* to,
+                             std::size_t to_stride, std::size_t n, double* q);
+
+// Elements first ... first + n - 1 of the Haar-uniform stream of `seed`
+// (random.hpp): the same numbers however the range is split into calls.
+void random_quaternions(std::uint64_t seed, std::uint64_t first, std::size_t n, double* q);
+
+// The nearest rotation (matrix.hpp), with distance ||R - M||_F and the angle
+// (divided by scale) per element; errors as from_matrices.
+BatchResult nearest_rotations(const double* m, std::size_t n, double scale, double* q,
+                              double* distance, double* angle);
+
+// Lie tools (lie.hpp). Matrices row-major (9), vectors 3.
+void hat(const double* e, std::size_t n, double* out);
+void vee(const double* m, std::size_t n, double* out);
+BatchResult exp_map(const double* e, std::size_t n, double* out);
+// Errors as from_matrices (detail: ||M^T M - I||_F and det M).
+BatchResult log_map(const double* m, std::size_t n, double tolerance, double* out);
+BatchResult jacobians(JacobianKind kind, const double* e, std::size_t n, double* out);
 
 }  // namespace rotcalc

@@ -100,4 +100,17 @@ EulerAngles euler_from_quaternion(const EulerSequence& seq, const Quaternion& q)
   return out;
 }
 
+EulerAngles alternative_euler(const EulerSequence& seq, const EulerAngles& primary) {
+  const double b = primary.angles[1];
+  const bool degenerate =
+      proper_euler(seq) ? (b == 0.0 || b == pi) : (b == 0.5 * pi || b == -0.5 * pi);
+  if (degenerate) return primary;
+  EulerAngles out = primary;
+  Vector3& angle = out.angles;
+  angle[0] = wrap(angle[0] + pi) + 0.0;
+  angle[1] = (proper_euler(seq) ? -b : wrap(pi - b)) + 0.0;
+  angle[2] = wrap(angle[2] + pi) + 0.0;
+  return out;
+}
+
 }  // namespace rotcalc

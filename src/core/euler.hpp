@@ -45,4 +45,20 @@ constexpr double gimbal_lock_band = 1e-7;
 // the first.
 EulerAngles euler_from_quaternion(const EulerSequence& seq, const Quaternion& q);
 
+// The second solution (MATLAB's eulAlt) of the primary triple (a, b, c):
+//   Tait-Bryan:  (a + pi, pi - b, c + pi), since Ri(pi) Rj(pi - b) Rk(pi) = Rj(b)
+//                for distinct axes i, j, k (two half turns about orthogonal axes
+//                make the half turn about the third, which reverses j);
+//   proper Euler: (a + pi, -b, c + pi), since Ri(pi) Rj(-b) Ri(pi) = Rj(b).
+// Each angle is wrapped into [-pi, pi], so the middle angle lies in
+// [-pi, -pi/2] or [pi/2, pi] (Tait-Bryan) or [-pi, 0] (proper Euler), the
+// complement of the primary range. gimbal_lock is the primary's (the middle
+// angle is as far from its singular value).
+// At gimbal lock proper -- the middle angle exactly at its singular value --
+// the solutions form a one-parameter family, not two; normalised as the
+// primary is (third angle 0), the family is one triple, and the primary is
+// returned unchanged. Inside the rest of the 1e-7 band the second solution
+// exists and is returned (gimbal_lock stays true).
+EulerAngles alternative_euler(const EulerSequence& seq, const EulerAngles& primary);
+
 }  // namespace rotcalc

@@ -41,4 +41,13 @@ Status nearest_rotation(const Matrix3& M, Matrix3& R, double* distance) {
   return Status::ok;
 }
 
+Status nearest_rotation(const Matrix3& M, NearestRotation& out) {
+  const Status s = nearest_rotation(M, out.rotation, &out.distance);
+  if (s != Status::ok) return s;
+  const Eigen::Vector3d sigma = Eigen::JacobiSVD<Matrix3>(M).singularValues();  // decreasing
+  // sqrt of each factor: the product of two large singular values may overflow.
+  out.angle = std::atan2(sigma(0) - sigma(2), 2.0 * std::sqrt(sigma(0)) * std::sqrt(sigma(2)));
+  return Status::ok;
+}
+
 }  // namespace rotcalc

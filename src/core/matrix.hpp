@@ -25,4 +25,19 @@ Status quaternion_from_rotation_matrix(const Matrix3& M, double tolerance, Quate
 // distance, when given, receives ||R - M||_F.
 Status nearest_rotation(const Matrix3& M, Matrix3& R, double* distance = nullptr);
 
+// The nearest rotation with how far M was from it.
+// M = R P (polar decomposition, P = V S V^T symmetric positive definite), so
+// M x and R x differ by the turn P gives x. The largest such turn over all
+// directions x is angle = atan2(s_max - s_min, 2 sqrt(s_max s_min)), s the
+// singular values of M (the angle whose cosine is P's first antieigenvalue
+// 2 sqrt(s_max s_min) / (s_max + s_min), Gustafson): 0 for a rotation or a
+// positive multiple of one, and below pi/2 for every det M > 0.
+// distance = ||R - M||_F as above.
+struct NearestRotation {
+  Matrix3 rotation = Matrix3::Identity();
+  double distance = 0.0;
+  double angle = 0.0;
+};
+Status nearest_rotation(const Matrix3& M, NearestRotation& out);
+
 }  // namespace rotcalc

@@ -1,0 +1,62 @@
+#include "core/lie.hpp"
+
+#include <cmath>
+
+#include "core/matrix.hpp"
+#include "core/quaternion.hpp"
+#include "core/rotation_vector.hpp"
+
+namespace rotcalc {
+
+Vector3 vee(const Matrix3& M) {
+  return 0.5 * Vector3(M(2, 1) - M(1, 2), M(0, 2) - M(2, 0), M(1, 0) - M(0, 1));
+}
+
+Status exp_map(const Vector3& e, Matrix3& R) {
+  Quaternion q;
+  const Status s = quaternion_from_rotation_vector(e, q);
+  if (s == Status::ok) R = matrix_from_quaternion(q);
+  return s;
+}
+
+Status log_map(const Matrix3& R, double tolerance, Vector3& e) {
+  Quaternion q;
+  const Status s = quaternion_from_rotation_matrix(R, tolerance, q);
+  if (s == Status::ok) e = rotation_vector_from_quaternion(q);
+  return s;
+}
+
+Status jacobian(JacobianKind kind, const Vector3& e, Matrix3& J) {
+  if (!e.allFinite()) return Status::non_finite;
+  const double t = stable_norm(e.x(), e.y(), e.z());
+  if (!std::isfinite(t)) return Status::non_finite;
+  const bool inverse = kind == JacobianKind::left_inverse || kind == JacobianKind::right_inverse;
+  // The right forms are the left ones at -e.
+  const double sign = kind == JacobianKind::left || kind == JacobianKind::left_inverse ? 1.0 : -1.0;
+  const Matrix3 I = Matrix3::Identity();
+  if (t < 0.1) {  // Taylor branch, see the header
+    const Matrix3 E = hat(sign * e);
+    const double t2 = t * t;
+    if (!inverse) {
+      const double A = 0.5 - t2 * (1.0 / 24 - t2 * (1.0 / 720 - t2 * (1.0 / 40320 - t2 / 3628800)));
+      const double B = 1.0 / 6 - t2 * (1.0 / 120 - t2 * (1.0 / 5040 - t2 * (1.0 / 362880 - t2 / 39916800)));
+      J = I + A * E + B * (E * E);
+    } else {
+      const double C = 1.0 / 12 + t2 * (1.0 / 720 + t2 * (1.0 / 30240 + t2 * (1.0 / 1209600 + t2 / 47900160)));
+      J = I - 0.5 * E + C * (E * E);
+    }
+  } else {  // closed forms on the unit axis
+    const Matrix3 K = hat(sign * (e / t));
+    const double h = 0.5 * t;
+    if (!inverse) {
+      const double sh = std::sin(h);
+      J = I + (2.0 * sh * sh / t) * K + (1.0 - std::sin(t) / t) * (K * K);
+    } else {
+      J = I - h * K + (1.0 - h * std::cos(h) / std::sin(h)) * (K * K);
+    }
+  }
+  if (!J.allFinite()) return Status::non_finite;
+  return Status::ok;
+}
+
+}  // namespace rotcalc

@@ -1,0 +1,44 @@
+#include "core/mean.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "core/quaternion.hpp"
+
+namespace rotcalc {
+
+Status add_to_mean(MeanSums& sums, const Quaternion& q, double w) {
+  if (!std::isfinite(w) || !std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) ||
+      !std::isfinite(q.z))
+    return Status::non_finite;
+  if (w < 0.0) return Status::bad_argument;
+  if (w == 0.0) return Status::ok;
+  if (w > sums.scale) {  // rescale what is there to the new largest weight
+    const double f = sums.scale / w;
+    for (double& v : sums.m) v *= f;
+    sums.scale = w;
+  }
+  const double k = w / sums.scale;  // in (0, 1]
+  const double c[4] = {q.w, q.x, q.y, q.z};
+  int n = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i; j < 4; ++j) sums.m[n++] += k * c[i] * c[j];
+  return Status::ok;
+}
+
+Status chordal_mean(const MeanSums& sums, Quaternion& mean) {
+  if (!(sums.scale > 0.0)) return Status::zero_norm;
+  Eigen::Matrix4d M;
+  int n = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i; j < 4; ++j) M(i, j) = M(j, i) = sums.m[n++];
+  // Eigenvalues come sorted in increasing order: the last column is the top one.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> solver(M);
+  const Eigen::Vector4d v = solver.eigenvectors().col(3);
+  Quaternion unit;
+  if (normalize({v(0), v(1), v(2), v(3)}, unit) != Status::ok) return Status::zero_norm;
+  mean = canonical(unit);
+  return Status::ok;
+}
+
+}  // namespace rotcalc
