@@ -88,6 +88,70 @@ void angle_between(Address a, std::size_t as, Address b, std::size_t bs, std::si
                    double scale, Address o) {
   rotcalc::angle_between(in(a), as, in(b), bs, n, scale, out(o));
 }
+
+// ---- The remaining representations and the operations (issue 5) ----------
+// An address of 0 for optional arrays (weights, outputs) means "none".
+const double* maybe_in(Address a) { return a ? in(a) : nullptr; }
+double* maybe_out(Address a) { return a ? out(a) : nullptr; }
+
+int from_mrp(Address i, std::size_t n, Address q) { return report(rotcalc::from_mrp(in(i), n, out(q))); }
+void to_mrp(Address q, std::size_t n, Address o) { rotcalc::to_mrp(in(q), n, out(o)); }
+int from_rodrigues(Address i, std::size_t n, Address q) {
+  return report(rotcalc::from_rodrigues(in(i), n, out(q)));
+}
+int to_rodrigues(Address q, std::size_t n, Address o) {
+  return report(rotcalc::to_rodrigues(in(q), n, out(o)));
+}
+void to_euler_alternative(int a0, int a1, int a2, bool intrinsic, Address q, std::size_t n,
+                          double scale, Address o, Address gimbal_lock) {
+  rotcalc::to_euler_alternative(sequence(a0, a1, a2, intrinsic), in(q), n, scale, out(o),
+                                maybe_out(gimbal_lock));
+}
+void magnitudes(Address q, std::size_t n, double scale, Address o) {
+  rotcalc::magnitudes(in(q), n, scale, out(o));
+}
+int power(Address q, std::size_t qs, Address t, std::size_t ts, std::size_t n, Address o) {
+  return report(rotcalc::power(in(q), qs, in(t), ts, n, out(o)));
+}
+int slerp(Address a, std::size_t as, Address b, std::size_t bs, Address t, std::size_t ts,
+          std::size_t n, Address o) {
+  return report(rotcalc::slerp(in(a), as, in(b), bs, in(t), ts, n, out(o)));
+}
+int mean_accumulate(Address q, Address w, std::size_t n, Address sums) {
+  return report(rotcalc::mean_accumulate(in(q), maybe_in(w), n, out(sums)));
+}
+int mean_finish(Address sums, Address q) { return report(rotcalc::mean_finish(in(sums), out(q))); }
+int align_accumulate(Address a, Address b, Address w, std::size_t n, Address sums) {
+  return report(rotcalc::align_accumulate(in(a), in(b), maybe_in(w), n, out(sums)));
+}
+int align_solve(Address sums, Address o) { return report(rotcalc::align_solve(in(sums), out(o))); }
+void align_residuals(Address a, Address b, Address w, std::size_t n, Address q, Address sums) {
+  rotcalc::align_residuals(in(a), in(b), maybe_in(w), n, in(q), out(sums));
+}
+double align_rmsd(Address sums) { return rotcalc::align_rmsd(in(sums)); }
+int from_two_vectors(Address f, std::size_t fs, Address t, std::size_t ts, std::size_t n,
+                     Address q) {
+  return report(rotcalc::from_two_vectors(in(f), fs, in(t), ts, n, out(q)));
+}
+// seed and first arrive as doubles holding integers below 2^53 (exact).
+void random_quaternions(double seed, double first, std::size_t n, Address q) {
+  rotcalc::random_quaternions(static_cast<std::uint64_t>(seed), static_cast<std::uint64_t>(first),
+                              n, out(q));
+}
+int nearest_rotations(Address m, std::size_t n, double scale, Address q, Address distance,
+                      Address angle) {
+  return report(rotcalc::nearest_rotations(in(m), n, scale, out(q), maybe_out(distance),
+                                           maybe_out(angle)));
+}
+void hat(Address e, std::size_t n, Address o) { rotcalc::hat(in(e), n, out(o)); }
+void vee(Address m, std::size_t n, Address o) { rotcalc::vee(in(m), n, out(o)); }
+int exp_map(Address e, std::size_t n, Address o) { return report(rotcalc::exp_map(in(e), n, out(o))); }
+int log_map(Address m, std::size_t n, double tolerance, Address o) {
+  return report(rotcalc::log_map(in(m), n, tolerance, out(o)));
+}
+int jacobians(int kind, Address e, std::size_t n, Address o) {
+  return report(rotcalc::jacobians(static_cast<rotcalc::JacobianKind>(kind & 3), in(e), n, out(o)));
+}
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(rotcalc) {
@@ -113,4 +177,29 @@ EMSCRIPTEN_BINDINGS(rotcalc) {
   function("inverse", &inverse);
   function("apply", &apply);
   function("angle_between", &angle_between);
+
+  function("from_mrp", &from_mrp);
+  function("to_mrp", &to_mrp);
+  function("from_rodrigues", &from_rodrigues);
+  function("to_rodrigues", &to_rodrigues);
+  function("to_euler_alternative", &to_euler_alternative);
+  function("magnitudes", &magnitudes);
+  function("power", &power);
+  function("slerp", &slerp);
+  function("mean_sums_size", +[]() { return rotcalc::mean_sums_size; });
+  function("mean_accumulate", &mean_accumulate);
+  function("mean_finish", &mean_finish);
+  function("align_sums_size", +[]() { return rotcalc::align_sums_size; });
+  function("align_accumulate", &align_accumulate);
+  function("align_solve", &align_solve);
+  function("align_residuals", &align_residuals);
+  function("align_rmsd", &align_rmsd);
+  function("from_two_vectors", &from_two_vectors);
+  function("random_quaternions", &random_quaternions);
+  function("nearest_rotations", &nearest_rotations);
+  function("hat", &hat);
+  function("vee", &vee);
+  function("exp_map", &exp_map);
+  function("log_map", &log_map);
+  function("jacobians", &jacobians);
 }

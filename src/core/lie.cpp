@@ -33,28 +33,31 @@ Status jacobian(JacobianKind kind, const Vector3& e, Matrix3& J) {
   const bool inverse = kind == JacobianKind::left_inverse || kind == JacobianKind::right_inverse;
   // The right forms are the left ones at -e.
   const double sign = kind == JacobianKind::left || kind == JacobianKind::left_inverse ? 1.0 : -1.0;
-  const Matrix3 I = Matrix3::Identity();
+  // J = I + a K + b K^2 in both branches, with K = [e]x (Taylor) or [e/t]x.
+  Matrix3 K;
+  double a, b;
   if (t < 0.1) {  // Taylor branch, see the header
-    const Matrix3 E = hat(sign * e);
+    K = hat(sign * e);
     const double t2 = t * t;
     if (!inverse) {
-      const double A = 0.5 - t2 * (1.0 / 24 - t2 * (1.0 / 720 - t2 * (1.0 / 40320 - t2 / 3628800)));
-      const double B = 1.0 / 6 - t2 * (1.0 / 120 - t2 * (1.0 / 5040 - t2 * (1.0 / 362880 - t2 / 39916800)));
-      J = I + A * E + B * (E * E);
+      a = 0.5 - t2 * (1.0 / 24 - t2 * (1.0 / 720 - t2 * (1.0 / 40320 - t2 / 3628800)));
+      b = 1.0 / 6 - t2 * (1.0 / 120 - t2 * (1.0 / 5040 - t2 * (1.0 / 362880 - t2 / 39916800)));
     } else {
-      const double C = 1.0 / 12 + t2 * (1.0 / 720 + t2 * (1.0 / 30240 + t2 * (1.0 / 1209600 + t2 / 47900160)));
-      J = I - 0.5 * E + C * (E * E);
+      a = -0.5;
+      b = 1.0 / 12 + t2 * (1.0 / 720 + t2 * (1.0 / 30240 + t2 * (1.0 / 1209600 + t2 / 47900160)));
     }
   } else {  // closed forms on the unit axis
-    const Matrix3 K = hat(sign * (e / t));
-    const double h = 0.5 * t;
+    K = hat(sign * (e / t));
+    const double h = 0.5 * t, sh = std::sin(h);
     if (!inverse) {
-      const double sh = std::sin(h);
-      J = I + (2.0 * sh * sh / t) * K + (1.0 - std::sin(t) / t) * (K * K);
+      a = 2.0 * sh * sh / t;
+      b = 1.0 - std::sin(t) / t;
     } else {
-      J = I - h * K + (1.0 - h * std::cos(h) / std::sin(h)) * (K * K);
+      a = -h;
+      b = 1.0 - h * std::cos(h) / sh;
     }
   }
+  J = Matrix3::Identity() + a * K + b * (K * K);
   if (!J.allFinite()) return Status::non_finite;
   return Status::ok;
 }

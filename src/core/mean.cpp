@@ -1,6 +1,6 @@
 #include "core/mean.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <cmath>
 
 #include "core/quaternion.hpp"
@@ -32,9 +32,15 @@ Status chordal_mean(const MeanSums& sums, Quaternion& mean) {
   int n = 0;
   for (int i = 0; i < 4; ++i)
     for (int j = i; j < 4; ++j) M(i, j) = M(j, i) = sums.m[n++];
-  // Eigenvalues come sorted in increasing order: the last column is the top one.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> solver(M);
-  const Eigen::Vector4d v = solver.eigenvectors().col(3);
+  // M is symmetric positive semi-definite (a non-negative sum of q q^T), so
+  // its singular value decomposition is its eigendecomposition, and the
+  // first right singular vector (singular values sorted, largest first) is
+  // the top eigenvector. Two-sided Jacobi on a square matrix: no QR
+  // preconditioner, no heap, accurate to the last bits, and a fraction of
+  // the WASM code of SelfAdjointEigenSolver (Householder tridiagonalisation
+  // plus a general matrix product kernel, about 24 KB).
+  const Eigen::JacobiSVD<Eigen::Matrix4d> svd(M, Eigen::ComputeFullV);
+  const Eigen::Vector4d v = svd.matrixV().col(0);
   Quaternion unit;
   if (normalize({v(0), v(1), v(2), v(3)}, unit) != Status::ok) return Status::zero_norm;
   mean = canonical(unit);
