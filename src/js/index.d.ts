@@ -43,11 +43,54 @@ export interface AngleAxisPairs {
   pairs: AngleAxis[];
 }
 
+export interface EulerOptions extends DegreesOption {
+  /**
+   * Return the second solution (MATLAB's eulAlt): (a + pi, pi - b, c + pi) for
+   * Tait-Bryan and (a + pi, -b, c + pi) for proper Euler sequences, wrapped into
+   * [-pi, pi], so the middle angle is in [-pi, -pi/2] or [pi/2, pi] (Tait-Bryan)
+   * or [-pi, 0] (proper Euler). At gimbal lock proper (middle angle exactly at its
+   * singular value) there is a one-parameter family, not two solutions, and the
+   * primary triple is returned. Default false.
+   */
+  alternative?: boolean;
+}
+
 export interface EulerAngles {
   /** First and third in [-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler). */
   angles: Vector3;
   /** The middle angle is within 1e-7 rad of its singular value. */
   gimbalLock: boolean;
+}
+
+export interface LogMapOptions {
+  /** Largest accepted ||R^T R - I||_F for a matrix argument. Default 1e-6. */
+  tolerance?: number;
+}
+
+export interface NearestRotation {
+  rotation: Rotation;
+  /**
+   * How far the input m was from the rotation R: the largest angle between m x and R x
+   * over all directions x, atan2(s_max - s_min, 2 sqrt(s_max s_min)) for the singular
+   * values s of m. 0 for a rotation or a positive multiple of one; always < pi/2 (90 deg).
+   * Radians, or degrees with { degrees: true }.
+   */
+  angle: number;
+  /** ||R - m||_F. */
+  distance: number;
+}
+
+export interface VectorAlignment {
+  /** R minimising sum_i w_i ||a_i - R b_i||^2: it maps the b onto the a. Never a reflection. */
+  rotation: Rotation;
+  /** sqrt(sum_i w_i ||a_i - R b_i||^2 / sum_i w_i); SciPy's rssd is rmsd * sqrt(sum_i w_i). */
+  rmsd: number;
+  /**
+   * SciPy's sensitivity matrix (align_vectors(..., return_sensitivity=True)). Absent when
+   * the vectors do not determine the rotation: one pair, or all b parallel (R is then the
+   * least-angle rotation taking the b direction onto the a direction).
+   */
+  sensitivity?: Matrix3;
 }
 
 /** One rotation, immutable; holds its canonical unit quaternion. Nothing to free. */
@@ -61,6 +104,22 @@ export declare class Rotation {
   /** The Euler vector theta * v. */
   static fromRotationVector(e: NumberList, options?: DegreesOption): Rotation;
   static fromEuler(seq: EulerSequence, angles: NumberList, options?: DegreesOption): Rotation;
+  /** Modified Rodrigues parameters p = axis * tan(angle/4); any finite p (|p| > 1 is the shadow of the same rotation). */
+  static fromMRP(p: NumberList): Rotation;
+  /** Rodrigues (Gibbs) vector g = axis * tan(angle/2); any finite g. */
+  static fromRodrigues(g: NumberList): Rotation;
+  /** Least-angle rotation taking the direction of from to the direction of to; anti-parallel: a half turn. Zero vector -> RangeError. */
+  static fromTwoVectors(from: NumberList, to: NumberList): Rotation;
+  /** fromMatrix(m, { orthonormalize: true }) plus how far m was from the result. */
+  static nearest(m: MatrixInput, options?: DegreesOption): NearestRotation;
+  /** Weighted chordal L2 mean (top eigenvector of sum w_i q_i q_i^T). Empty input, bad or all-zero weights -> error. */
+  static mean(rotations: readonly Rotation[], weights?: NumberList): Rotation;
+  /** The rotation best mapping the vectors b onto the vectors a (Kabsch/Wahba), as SciPy's align_vectors(a, b). */
+  static alignVectors(a: ArrayLike<NumberList>, b: ArrayLike<NumberList>, weights?: NumberList): VectorAlignment;
+  /** One Haar-uniform random rotation; seed: an integer in [0, 2^53 - 1] for a reproducible result. */
+  static random(count?: undefined | null, seed?: number): Rotation;
+  /** count Haar-uniform random rotations; random(n, s) is the first n of random(n + k, s). */
+  static random(count: number, seed?: number): Rotation[];
 
   /** Canonical sign: w > 0, or w == 0 and the first non-zero of x, y, z positive. */
   toQuaternion(options?: QuaternionOrderOption): Quaternion;
@@ -69,12 +128,29 @@ export declare class Rotation {
   angleAxisPairs(options?: DegreesOption): AngleAxisPairs;
   /** Norm in [0, pi] (or [0, 180]). */
   toRotationVector(options?: DegreesOption): Vector3;
-  toEuler(seq: EulerSequence, options?: DegreesOption): EulerAngles;
+  toEuler(seq: EulerSequence, options?: EulerOptions): EulerAngles;
+  /** Modified Rodrigues parameters, the shorter of the two: |p| = tan(angle/4) <= 1. */
+  toMRP(): Vector3;
+  /** Rodrigues (Gibbs) vector axis * tan(angle/2); a half turn has none: RangeError. */
+  toRodrigues(): Vector3;
 
   inverse(): Rotation;
   /** R_this * R_other: other is applied first. */
   multiply(other: Rotation): Rotation;
+  /** R v for one vector. */
   apply(v: NumberList): Vector3;
+  /** R v for each of many vectors. */
+  apply(v: ArrayLike<NumberList>): Vector3[];
+  /** R^T v (the inverse rotation) for one vector. */
+  applyInverse(v: NumberList): Vector3;
+  /** R^T v for each of many vectors. */
+  applyInverse(v: ArrayLike<NumberList>): Vector3[];
+  /** The rotation angle in [0, pi] (or [0, 180]). */
+  magnitude(options?: DegreesOption): number;
+  /** exp(t log R) for any real t: t times the angle about the same axis. */
+  power(t: number): Rotation;
+  /** Shortest-arc spherical interpolation: this at t = 0, other at t = 1; t outside [0, 1] extrapolates. */
+  slerp(other: Rotation, t: number): Rotation;
   /** Angle of R_this^T R_other in [0, pi] (or degrees). */
   angleTo(other: Rotation, options?: DegreesOption): number;
   /** angleTo(other) <= tolerance (radians, default 1e-12). */
@@ -83,8 +159,37 @@ export declare class Rotation {
   toString(): string;
 }
 
+/**
+ * SO(3) tools on plain arrays: rotation vectors e = angle * axis (radians) and 3x3
+ * matrices as rows. Jacobians of exp:
+ *   exp([e + d]x) = exp([J_l(e) d]x) exp([e]x) = exp([e]x) exp([J_r(e) d]x) to first order in d,
+ *   J_l(e) = exp([e]x) J_r(e), J_l(-e) = J_r(e) = J_l(e)^T.
+ * Small |e| (< 0.1) is evaluated by Taylor series, exact to an ulp down to e = 0.
+ */
+export interface SO3 {
+  /** [e]x, with [e]x w = e x w. */
+  hat(e: NumberList): Matrix3;
+  /** (M21 - M12, M02 - M20, M10 - M01) / 2: the inverse of hat on M's skew-symmetric part. */
+  vee(M: MatrixInput): Vector3;
+  /** exp([e]x) as a rotation matrix. */
+  expMap(e: NumberList): Matrix3;
+  /** The rotation vector of R, norm in [0, pi]; a matrix is checked as fromMatrix does (tolerance default 1e-6). */
+  logMap(R: Rotation | MatrixInput, options?: LogMapOptions): Vector3;
+  /** J_l(e) = I + (1 - cos t)/t^2 [e]x + (t - sin t)/t^3 [e]x^2, t = |e|. */
+  leftJacobian(e: NumberList): Matrix3;
+  /** J_r(e) = J_l(-e). */
+  rightJacobian(e: NumberList): Matrix3;
+  /** J_l(e)^-1 = I - [e]x/2 + (1 - (t/2) cot(t/2))/t^2 [e]x^2; singular at |e| = 2 pi k, k >= 1. */
+  leftJacobianInverse(e: NumberList): Matrix3;
+  /** J_r(e)^-1 = J_l(-e)^-1. */
+  rightJacobianInverse(e: NumberList): Matrix3;
+}
+
+export declare const so3: SO3;
+
 export interface Rotcalc {
   Rotation: typeof Rotation;
+  so3: SO3;
   version: string;
 }
 

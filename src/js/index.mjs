@@ -34,6 +34,7 @@ class Core {
     this.outAddress = this.scratch + (this.capacity / 2) * 8;
     this.inIndex = this.inAddress / 8;
     this.outIndex = this.outAddress / 8;
+    this.half = this.capacity / 2; // doubles in each half
   }
   /** HEAPF64 is replaced when memory grows; always read the current view. */
   get heap() {
@@ -52,14 +53,14 @@ let loading = null;
 
 /**
  * Load the WASM module once; later calls return the same promise.
- * @returns {Promise<{ Rotation: typeof Rotation, version: string }>}
+ * @returns {Promise<{ Rotation: typeof Rotation, so3: typeof so3, version: string }>}
  */
 export function init() {
   if (!loading) {
     loading = createRotcalcModule().then(
       (module) => {
         core = new Core(module);
-        return Object.freeze({ Rotation, version });
+        return Object.freeze({ Rotation, so3, version });
       },
       (error) => {
         loading = null; // let a later call try again
@@ -111,6 +112,53 @@ function readQuaternion() {
   const h = core.heap;
   const o = core.outIndex;
   return new Rotation(token, h[o], h[o + 1], h[o + 2], h[o + 3]);
+}
+
+/** A Rotation from the canonical quaternion at heap index i. */
+function rotationAt(i) {
+  const h = core.heap;
+  return new Rotation(token, h[i], h[i + 1], h[i + 2], h[i + 3]);
+}
+
+function vectorAt(i) {
+  const h = core.heap;
+  return [h[i], h[i + 1], h[i + 2]];
+}
+
+/** The row-major 3x3 matrix at heap index i, as rows. */
+function matrixAt(i) {
+  const h = core.heap;
+  return [
+    [h[i], h[i + 1], h[i + 2]],
+    [h[i + 3], h[i + 4], h[i + 5]],
+    [h[i + 6], h[i + 7], h[i + 8]],
+  ];
+}
+
+/** Write n [x, y, z] vectors from list[start ...] at heap index i. */
+function writeVectors(i, list, start, n) {
+  const h = core.heap;
+  for (let k = 0; k < n; ++k) {
+    const v = list[start + k];
+    h[i + 3 * k] = v[0];
+    h[i + 3 * k + 1] = v[1];
+    h[i + 3 * k + 2] = v[2];
+  }
+}
+
+/** One [x, y, z] or many [[x, y, z], ...]: an array whose first element is itself array-like. */
+function isVectorList(v) {
+  return Array.isArray(v) && (v.length === 0 || (typeof v[0] === 'object' && v[0] !== null));
+}
+
+/** A seed for Rotation.random when none is given: 53 random bits. */
+function freshSeed() {
+  const c = globalThis.crypto;
+  if (c && typeof c.getRandomValues === 'function') {
+    const w = c.getRandomValues(new Uint32Array(2));
+    return (w[0] & 0x1fffff) * 2 ** 32 + w[1];
+  }
+  return Math.floor(Math.random() * 2 ** 53);
 }
 
 function requireCore(where) {
@@ -219,6 +267,181 @@ export class Rotation {
     return readQuaternion();
   }
 
+  /**
+   * From modified Rodrigues parameters p = axis * tan(angle/4). Any finite p:
+   * |p| > 1 (the "shadow" -p/|p|^2 of the same rotation) is accepted too.
+   */
+  static fromMRP(p) {
+    const where = 'Rotation.fromMRP';
+    requireCore(where);
+    write(core.inIndex, check.vector(where, 'p', p, 3));
+    const s = core.module.from_mrp(core.inAddress, 1, core.outAddress);
+    if (s !== Status.ok) throw coreError(where, 'p', s, p);
+    return readQuaternion();
+  }
+
+  /** From the Rodrigues (Gibbs) vector g = axis * tan(angle/2): any finite g (|g| -> infinity is the half turn). */
+  static fromRodrigues(g) {
+    const where = 'Rotation.fromRodrigues';
+    requireCore(where);
+    write(core.inIndex, check.vector(where, 'g', g, 3));
+    const s = core.module.from_rodrigues(core.inAddress, 1, core.outAddress);
+    if (s !== Status.ok) throw coreError(where, 'g', s, g);
+    return readQuaternion();
+  }
+
+  /**
+   * The rotation of least angle taking the direction of `from` to the
+   * direction of `to` (lengths do not matter). Anti-parallel: a half turn
+   * about an axis perpendicular to `from` (the cross product of `from` with
+   * the coordinate axis of its smallest |component|). A zero vector has no
+   * direction: RangeError.
+   */
+  static fromTwoVectors(from, to) {
+    const where = 'Rotation.fromTwoVectors';
+    requireCore(where);
+    write(core.inIndex, check.vector(where, 'from', from, 3));
+    write(core.inIndex + 3, check.vector(where, 'to', to, 3));
+    const s = core.module.from_two_vectors(core.inAddress, 3, core.inAddress + 24, 3, 1, core.outAddress);
+    if (s !== Status.ok) {
+      const which = core.errorDetail(0) === 0 ? 'from' : 'to';
+      if (s === Status.zero_norm) {
+        throw new RangeError(`${where}: ${which} has zero length and so no direction: ${describe(which === 'from' ? from : to)}`);
+      }
+      throw coreError(where, which, s, which === 'from' ? from : to);
+    }
+    return readQuaternion();
+  }
+
+  /**
+   * The nearest rotation to any finite 3x3 matrix with det > 0, as
+   * fromMatrix(m, { orthonormalize: true }), and how far m was from it:
+   * `angle`, the largest angle between m x and R x over all directions x
+   * (0 for a rotation or a positive multiple of one; always < pi/2), and
+   * `distance` = ||R - m||_F.
+   */
+  static nearest(m, options) {
+    const where = 'Rotation.nearest';
+    requireCore(where);
+    const { degrees } = readOptions(where, options, { degrees: false });
+    write(core.inIndex, check.matrix(where, 'm', m));
+    const o = core.outAddress;
+    const s = core.module.nearest_rotations(core.inAddress, 1, degrees ? DEG : 1, o, o + 32, o + 40);
+    if (s !== Status.ok) throw coreError(where, 'm', s, m, [core.errorDetail(0), core.errorDetail(1), 0]);
+    const h = core.heap;
+    return { rotation: readQuaternion(), angle: h[core.outIndex + 5], distance: h[core.outIndex + 4] };
+  }
+
+  /**
+   * The weighted chordal L2 mean: the rotation R minimising
+   * sum_i w_i ||R - R_i||_F^2, i.e. the top eigenvector of sum_i w_i q_i q_i^T.
+   * weights (default all 1): finite, >= 0, not all zero. Where the minimiser
+   * is not unique (e.g. two rotations a half turn apart, equal weights) one
+   * of them is returned.
+   */
+  static mean(rotations, weights) {
+    const where = 'Rotation.mean';
+    requireCore(where);
+    if (!Array.isArray(rotations)) {
+      throw new TypeError(`${where}: rotations must be an array of Rotation objects, got ${describe(rotations)}`);
+    }
+    const n = rotations.length;
+    if (n === 0) throw new RangeError(`${where}: rotations is empty; the mean of no rotations is undefined`);
+    for (let i = 0; i < n; ++i) check.rotation(where, `rotations[${i}]`, rotations[i], Rotation);
+    if (weights !== undefined) check.weights(where, 'weights', weights, n, 'rotation');
+    const chunk = Math.floor(core.half / 5);
+    const wIndex = core.inIndex + 4 * chunk;
+    const sums = core.outIndex;
+    core.heap.fill(0, sums, sums + core.module.mean_sums_size());
+    for (let start = 0; start < n; start += chunk) {
+      const m = Math.min(chunk, n - start);
+      for (let k = 0; k < m; ++k) rotations[start + k].#store(core.inIndex + 4 * k);
+      if (weights !== undefined) write(wIndex, Array.prototype.slice.call(weights, start, start + m));
+      const s = core.module.mean_accumulate(core.inAddress, weights === undefined ? 0 : wIndex * 8, m, sums * 8);
+      if (s !== Status.ok) throw coreError(where, `weights[${start + core.errorIndex()}]`, s, weights);
+    }
+    const result = sums + 16;
+    const s = core.module.mean_finish(sums * 8, result * 8);
+    if (s !== Status.ok) throw new RangeError(`${where}: weights are all zero, so nothing is weighed`);
+    return rotationAt(result);
+  }
+
+  /**
+   * The rotation R that best maps the vectors b onto the vectors a: it
+   * minimises sum_i w_i ||a_i - R b_i||^2 (Wahba's problem, as SciPy's
+   * align_vectors(a, b)), by the SVD with the determinant fix, so never a
+   * reflection. Returns { rotation, rmsd, sensitivity? }:
+   * rmsd = sqrt(sum_i w_i ||a_i - R b_i||^2 / sum_i w_i), a weighted root
+   * mean square (SciPy's rssd is rmsd * sqrt(sum_i w_i));
+   * sensitivity, SciPy's sensitivity matrix (return_sensitivity=True), only
+   * when the vectors determine the rotation: absent for one pair or when all
+   * the b are parallel, where R is the least-angle rotation taking them onto
+   * the a (for one pair: fromTwoVectors(b[0], a[0])).
+   */
+  static alignVectors(a, b, weights) {
+    const where = 'Rotation.alignVectors';
+    requireCore(where);
+    check.vectors(where, 'a', a);
+    check.vectors(where, 'b', b);
+    const n = a.length;
+    if (b.length !== n) {
+      throw new TypeError(`${where}: a and b must hold the same number of vectors, got ${n} and ${b.length}`);
+    }
+    if (weights !== undefined) check.weights(where, 'weights', weights, n, 'vector pair');
+    const chunk = Math.floor(core.half / 7);
+    const aIndex = core.inIndex, bIndex = aIndex + 3 * chunk, wIndex = bIndex + 3 * chunk;
+    const sums = core.outIndex, solved = sums + 16;
+    const weighted = weights !== undefined;
+    const load = (start, m) => {
+      writeVectors(aIndex, a, start, m);
+      writeVectors(bIndex, b, start, m);
+      if (weighted) write(wIndex, Array.prototype.slice.call(weights, start, start + m));
+    };
+    core.heap.fill(0, sums, sums + core.module.align_sums_size());
+    for (let start = 0; start < n; start += chunk) {
+      const m = Math.min(chunk, n - start);
+      load(start, m);
+      const s = core.module.align_accumulate(aIndex * 8, bIndex * 8, weighted ? wIndex * 8 : 0, m, sums * 8);
+      if (s !== Status.ok) throw coreError(where, `pair ${start + core.errorIndex()}`, s, [a[start + core.errorIndex()], b[start + core.errorIndex()]]);
+    }
+    const s = core.module.align_solve(sums * 8, solved * 8);
+    if (s !== Status.ok) {
+      throw new RangeError(`${where}: the vectors determine no rotation: sum_i w_i a_i b_i^T = 0 ` +
+        '(zero vectors, or weight only on zero vectors)');
+    }
+    for (let start = 0; start < n; start += chunk) {
+      const m = Math.min(chunk, n - start);
+      if (n > chunk) load(start, m); // one chunk: still in place from the first pass
+      core.module.align_residuals(aIndex * 8, bIndex * 8, weighted ? wIndex * 8 : 0, m, solved * 8, sums * 8);
+    }
+    const result = { rotation: rotationAt(solved), rmsd: core.module.align_rmsd(sums * 8) };
+    if (core.heap[solved + 5] === 1) result.sensitivity = matrixAt(solved + 6);
+    return result;
+  }
+
+  /**
+   * Haar-uniform random rotations. count omitted: one Rotation; count given
+   * (an integer >= 0): an array of count Rotations. seed (an integer from 0
+   * to 2^53 - 1) makes the result reproducible, identical in every build;
+   * random(n, s) is the first n of random(n + k, s). Without a seed a fresh
+   * one is drawn.
+   */
+  static random(count, seed) {
+    const where = 'Rotation.random';
+    requireCore(where);
+    const single = count === undefined || count === null;
+    const n = single ? 1 : check.integer(where, 'count', count, 0, 2 ** 32 - 1);
+    const s = seed === undefined || seed === null ? freshSeed() : check.integer(where, 'seed', seed, 0, Number.MAX_SAFE_INTEGER);
+    const chunk = Math.floor(core.half / 4);
+    const out = [];
+    for (let start = 0; start < n; start += chunk) {
+      const m = Math.min(chunk, n - start);
+      core.module.random_quaternions(s, start, m, core.outAddress);
+      for (let k = 0; k < m; ++k) out.push(rotationAt(core.outIndex + 4 * k));
+    }
+    return single ? out[0] : out;
+  }
+
   /** [w, x, y, z] (or [x, y, z, w] with scalarFirst: false), canonical sign. */
   toQuaternion(options) {
     const { scalarFirst } = readOptions('Rotation.toQuaternion', options, { scalarFirst: true });
@@ -277,18 +500,44 @@ export class Rotation {
     return [h[o], h[o + 1], h[o + 2]];
   }
 
+  /** Modified Rodrigues parameters p = axis * tan(angle/4), the shorter of the two: |p| <= 1. */
+  toMRP() {
+    this.#store(core.inIndex);
+    core.module.to_mrp(core.inAddress, 1, core.outAddress);
+    return vectorAt(core.outIndex);
+  }
+
+  /** The Rodrigues (Gibbs) vector g = axis * tan(angle/2); a half turn has none: RangeError. */
+  toRodrigues() {
+    this.#store(core.inIndex);
+    const s = core.module.to_rodrigues(core.inAddress, 1, core.outAddress);
+    if (s === Status.half_turn) {
+      throw new RangeError(this.#w === 0
+        ? `Rotation.toRodrigues: a half turn (angle pi) has no Rodrigues (Gibbs) vector: tan(angle/2) is infinite; ${this}`
+        : `Rotation.toRodrigues: the angle is within 1e-308 of pi, so the Rodrigues (Gibbs) vector overflows a double; ${this}`);
+    }
+    return vectorAt(core.outIndex);
+  }
+
   /**
    * { angles: [a, b, c], gimbalLock } in SciPy's ranges: a, c in [-pi, pi];
    * b in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler).
+   * { alternative: true }: the second solution (MATLAB's eulAlt),
+   * (a + pi, pi - b, c + pi) for Tait-Bryan and (a + pi, -b, c + pi) for
+   * proper Euler, wrapped into [-pi, pi]: its middle angle lies in the
+   * complement of the range above. At gimbal lock proper (the middle angle
+   * exactly at its singular value) the solutions are a one-parameter family,
+   * not two, and the primary triple is returned; elsewhere in the gimbal-lock
+   * band the second solution is returned, with gimbalLock: true.
    */
   toEuler(seq, options) {
     const where = 'Rotation.toEuler';
-    const { degrees } = readOptions(where, options, { degrees: false });
+    const { degrees, alternative } = readOptions(where, options, { degrees: false, alternative: false });
     const { axes, intrinsic } = parseSequence(where, seq);
     this.#store(core.inIndex);
     const out = core.outAddress;
-    core.module.to_euler(axes[0], axes[1], axes[2], intrinsic, core.inAddress, 1, degrees ? DEG : 1,
-      out, out + 24);
+    const kernel = alternative ? core.module.to_euler_alternative : core.module.to_euler;
+    kernel(axes[0], axes[1], axes[2], intrinsic, core.inAddress, 1, degrees ? DEG : 1, out, out + 24);
     const h = core.heap;
     const o = core.outIndex;
     return { angles: [h[o], h[o + 1], h[o + 2]], gimbalLock: h[o + 3] === 1 };
@@ -309,15 +558,78 @@ export class Rotation {
     return readQuaternion();
   }
 
-  /** R v for one vector [x, y, z]. */
+  /** R v for one vector [x, y, z], or for each of many [[x, y, z], ...]. */
   apply(v) {
-    const values = check.vector('Rotation.apply', 'v', v, 3);
+    return this.#apply('Rotation.apply', v, false);
+  }
+
+  /** R^T v (the inverse rotation) for one vector or many, as apply. */
+  applyInverse(v) {
+    return this.#apply('Rotation.applyInverse', v, true);
+  }
+
+  #apply(where, v, inverse) {
+    if (!isVectorList(v)) {
+      const values = check.vector(where, 'v', v, 3);
+      this.#store(core.inIndex);
+      write(core.inIndex + 4, values);
+      core.module.apply(core.inAddress, 0, core.inAddress + 32, 3, 1, inverse, core.outAddress);
+      return vectorAt(core.outIndex);
+    }
+    for (let i = 0; i < v.length; ++i) check.vector(where, `v[${i}]`, v[i], 3);
+    const chunk = Math.floor((core.half - 4) / 3);
+    const out = new Array(v.length);
+    for (let start = 0; start < v.length; start += chunk) {
+      const m = Math.min(chunk, v.length - start);
+      this.#store(core.inIndex);
+      writeVectors(core.inIndex + 4, v, start, m);
+      core.module.apply(core.inAddress, 0, core.inAddress + 32, 3, m, inverse, core.outAddress);
+      for (let k = 0; k < m; ++k) out[start + k] = vectorAt(core.outIndex + 3 * k);
+    }
+    return out;
+  }
+
+  /** The rotation angle in [0, pi] (or [0, 180] degrees): the norm of the rotation vector. */
+  magnitude(options) {
+    const { degrees } = readOptions('Rotation.magnitude', options, { degrees: false });
     this.#store(core.inIndex);
-    write(core.inIndex + 4, values);
-    core.module.apply(core.inAddress, 0, core.inAddress + 32, 3, 1, false, core.outAddress);
-    const h = core.heap;
-    const o = core.outIndex;
-    return [h[o], h[o + 1], h[o + 2]];
+    core.module.magnitudes(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
+    return core.heap[core.outIndex];
+  }
+
+  /**
+   * This rotation to the power t, for any real t: exp(t log R), the turn about
+   * the same axis by t times the angle in [0, pi]. For a half turn the axis
+   * is the canonical one of toQuaternion(). power(-1) is the inverse.
+   */
+  power(t) {
+    const where = 'Rotation.power';
+    check.scalar(where, 't', t);
+    this.#store(core.inIndex);
+    core.heap[core.inIndex + 4] = t;
+    const s = core.module.power(core.inAddress, 4, core.inAddress + 32, 1, 1, core.outAddress);
+    if (s !== Status.ok) throw new RangeError(`${where}: t times the angle overflows a double: t = ${t}`);
+    return readQuaternion();
+  }
+
+  /**
+   * Spherical linear interpolation along the shorter arc: this at t = 0,
+   * other at t = 1, constant angular speed in between; t outside [0, 1]
+   * extrapolates. Robust for nearly equal rotations (never returns the start)
+   * and near a half turn apart; exactly a half turn apart both arcs are
+   * shortest, and the one towards other's canonical quaternion is taken.
+   */
+  slerp(other, t) {
+    const where = 'Rotation.slerp';
+    check.rotation(where, 'other', other, Rotation);
+    check.scalar(where, 't', t);
+    this.#store(core.inIndex);
+    other.#store(core.inIndex + 4);
+    core.heap[core.inIndex + 8] = t;
+    const s = core.module.slerp(core.inAddress, 4, core.inAddress + 32, 4, core.inAddress + 64, 1, 1,
+      core.outAddress);
+    if (s !== Status.ok) throw new RangeError(`${where}: t is too large to extrapolate: t = ${t}`);
+    return readQuaternion();
   }
 
   /** The angle of R_this^T R_other, in [0, pi] (or degrees). */
@@ -347,3 +659,82 @@ export class Rotation {
     return `Rotation(w=${this.#w}, x=${this.#x}, y=${this.#y}, z=${this.#z})`;
   }
 }
+
+const JACOBIAN = Object.freeze({ left: 0, right: 1, leftInverse: 2, rightInverse: 3 });
+
+function jacobian(where, kind, e) {
+  requireCore(where);
+  write(core.inIndex, check.vector(where, 'e', e, 3));
+  const s = core.module.jacobians(kind, core.inAddress, 1, core.outAddress);
+  if (s !== Status.ok) throw new RangeError(`${where}: the length of e overflows a double, or the result does: ${describe(e)}`);
+  return matrixAt(core.outIndex);
+}
+
+/**
+ * SO(3) tools of the chapter's exponential map (section 1.2), on plain
+ * arrays: rotation vectors e = angle * axis and 3x3 matrices (rows).
+ * Jacobians: exp([e + d]x) = exp([J_l(e) d]x) exp([e]x) = exp([e]x) exp([J_r(e) d]x)
+ * to first order in d; J_l(e) = exp([e]x) J_r(e), J_l(-e) = J_r(e).
+ */
+export const so3 = Object.freeze({
+  /** [e]x: the skew-symmetric matrix with [e]x w = e x w (chapter eq. 1.7). */
+  hat(e) {
+    const where = 'so3.hat';
+    requireCore(where);
+    write(core.inIndex, check.vector(where, 'e', e, 3));
+    core.module.hat(core.inAddress, 1, core.outAddress);
+    return matrixAt(core.outIndex);
+  },
+
+  /** The inverse of hat, of M's skew-symmetric part: (M21 - M12, M02 - M20, M10 - M01) / 2. */
+  vee(M) {
+    const where = 'so3.vee';
+    requireCore(where);
+    write(core.inIndex, check.matrix(where, 'M', M));
+    core.module.vee(core.inAddress, 1, core.outAddress);
+    return vectorAt(core.outIndex);
+  },
+
+  /** exp([e]x), the rotation matrix of the rotation vector e (chapter eqs. 1.47, 1.54). */
+  expMap(e) {
+    const where = 'so3.expMap';
+    requireCore(where);
+    write(core.inIndex, check.vector(where, 'e', e, 3));
+    const s = core.module.exp_map(core.inAddress, 1, core.outAddress);
+    if (s !== Status.ok) throw new RangeError(`${where}: the length of e overflows a double: ${describe(e)}`);
+    return matrixAt(core.outIndex);
+  },
+
+  /**
+   * The rotation vector e with exp([e]x) = R, |e| in [0, pi] (either sign at
+   * pi). R: a Rotation, or a rotation matrix checked as fromMatrix checks it.
+   */
+  logMap(R, options) {
+    const where = 'so3.logMap';
+    requireCore(where);
+    const { tolerance } = readOptions(where, options, { tolerance: 1e-6 });
+    if (R instanceof Rotation) return R.toRotationVector();
+    check.nonNegative(where, 'options.tolerance', tolerance);
+    write(core.inIndex, check.matrix(where, 'R', R));
+    const s = core.module.log_map(core.inAddress, 1, tolerance, core.outAddress);
+    if (s !== Status.ok) throw coreError(where, 'R', s, R, [core.errorDetail(0), core.errorDetail(1), tolerance]);
+    return vectorAt(core.outIndex);
+  },
+
+  /** J_l(e) = I + (1 - cos t)/t^2 [e]x + (t - sin t)/t^3 [e]x^2, t = |e|. */
+  leftJacobian(e) {
+    return jacobian('so3.leftJacobian', JACOBIAN.left, e);
+  },
+  /** J_r(e) = J_l(-e) = J_l(e)^T. */
+  rightJacobian(e) {
+    return jacobian('so3.rightJacobian', JACOBIAN.right, e);
+  },
+  /** J_l(e)^-1 = I - [e]x/2 + (1 - (t/2) cot(t/2))/t^2 [e]x^2; singular at |e| = 2 pi k, k >= 1. */
+  leftJacobianInverse(e) {
+    return jacobian('so3.leftJacobianInverse', JACOBIAN.leftInverse, e);
+  },
+  /** J_r(e)^-1 = J_l(-e)^-1. */
+  rightJacobianInverse(e) {
+    return jacobian('so3.rightJacobianInverse', JACOBIAN.rightInverse, e);
+  },
+});

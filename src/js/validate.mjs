@@ -98,6 +98,48 @@ export const check = {
     }
     return value;
   },
+
+  /** A non-empty array of [x, y, z] vectors, each finite. */
+  vectors(where, name, value) {
+    if (!Array.isArray(value)) {
+      throw new TypeError(`${where}: ${name} must be an array of [x, y, z] vectors, got ${describe(value)}`);
+    }
+    if (value.length === 0) throw new RangeError(`${where}: ${name} is empty; at least one vector is needed`);
+    for (let i = 0; i < value.length; ++i) check.vector(where, `${name}[${i}]`, value[i], 3);
+    return value;
+  },
+
+  /**
+   * n weights, one per item: numbers, finite, >= 0, not all zero.
+   * `of` names what they weigh, for the length message.
+   */
+  weights(where, name, value, n, of) {
+    if (!isArrayLike(value) || value.length !== n) {
+      throw new TypeError(`${where}: ${name} must be an array of ${n} numbers, one per ${of}, got ${describe(value)}` +
+        (isArrayLike(value) ? ` (${value.length} numbers)` : ''));
+    }
+    let positive = false;
+    for (let i = 0; i < n; ++i) {
+      const w = value[i];
+      if (typeof w !== 'number') throw new TypeError(`${where}: ${name}[${i}] must be a number, got ${describe(w)}`);
+      if (!Number.isFinite(w)) throw new RangeError(`${where}: ${name}[${i}] must be a finite number, got ${w} in ${describe(value)}`);
+      if (w < 0) throw new RangeError(`${where}: ${name}[${i}] must be >= 0, got ${w} in ${describe(value)}`);
+      if (w > 0) positive = true;
+    }
+    if (!positive) throw new RangeError(`${where}: ${name} are all zero, so nothing is weighed: ${describe(value)}`);
+    return value;
+  },
+
+  /** An integer in [min, max]. */
+  integer(where, name, value, min, max) {
+    if (typeof value !== 'number') {
+      throw new TypeError(`${where}: ${name} must be an integer, got ${describe(value)}`);
+    }
+    if (!Number.isInteger(value) || value < min || value > max) {
+      throw new RangeError(`${where}: ${name} must be an integer from ${min} to ${max}, got ${value}`);
+    }
+    return value;
+  },
 };
 
 /**

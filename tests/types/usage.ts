@@ -1,6 +1,7 @@
 // Type-checked (never run) by tests/node/types.test.mjs: touches every public
 // name of index.d.ts; the @ts-expect-error lines must fail to type-check.
-import { init, version, Rotation, type AngleAxisPairs, type EulerAngles, type Matrix3 } from 'rotcalc';
+import { init, version, so3, Rotation, type AngleAxisPairs, type EulerAngles, type Matrix3, type NearestRotation,
+  type VectorAlignment, type SO3, type Vector3 } from 'rotcalc';
 
 async function main(): Promise<void> {
   const lib = await init();
@@ -28,6 +29,45 @@ async function main(): Promise<void> {
   const same: boolean = a.equals(b, 1e-9) && a.equals(b);
   const json = a.toJSON().quaternion;
   console.log(v, q, m, aa, kind, rv, lock, moved, angle, same, json, a.toString());
+
+  // Issue 5: the remaining representations and the operations.
+  const p: Vector3 = R.fromMRP([0, 0, 0.4]).toMRP();
+  const gibbs: Vector3 = R.fromRodrigues(new Float64Array([0, 0, 1])).toRodrigues();
+  const alt: EulerAngles = f.toEuler('ZYX', { alternative: true, degrees: true });
+  const pw: Rotation = f.power(0.5).slerp(g, 0.25);
+  const mag: number = f.magnitude() + f.magnitude({ degrees: true });
+  const mean: Rotation = R.mean([a, b, c], [1, 2, 3]).multiply(R.mean([a]));
+  const fit: VectorAlignment = R.alignVectors([[1, 0, 0]], [[0, 1, 0]], [1]);
+  const sens: Matrix3 | undefined = fit.sensitivity;
+  const rmsd: number = fit.rmsd + R.alignVectors([[1, 0, 0], [0, 1, 0]], [[0, 1, 0], [1, 0, 0]]).rmsd;
+  const two: Rotation = R.fromTwoVectors([1, 0, 0], [0, 0, 1]);
+  const one: Rotation = R.random();
+  const seeded: Rotation = R.random(undefined, 42);
+  const many: Rotation[] = R.random(10, 42);
+  const near: NearestRotation = R.nearest([[2, 0, 0], [0, 1, 0], [0, 0, 1]], { degrees: true });
+  const nearAngle: number = near.angle + near.distance;
+  const oneV: Vector3 = f.apply([1, 2, 3]);
+  const manyV: Vector3[] = f.apply([[1, 2, 3], [4, 5, 6]]);
+  const inv1: Vector3 = f.applyInverse([1, 2, 3]);
+  const invN: Vector3[] = f.applyInverse([new Float64Array([1, 2, 3])]);
+  const lie: SO3 = lib.so3;
+  const H: Matrix3 = lie.hat([1, 2, 3]);
+  const e3: Vector3 = so3.vee(H);
+  const E: Matrix3 = so3.expMap(e3);
+  const l1: Vector3 = so3.logMap(E, { tolerance: 1e-9 });
+  const l2: Vector3 = so3.logMap(two);
+  const J: Matrix3[] = [so3.leftJacobian(e3), so3.rightJacobian(e3), so3.leftJacobianInverse(e3), so3.rightJacobianInverse(e3)];
+  console.log(p, gibbs, alt, pw, mag, mean, sens, rmsd, one, seeded, many, nearAngle, oneV, manyV, inv1, invN, l1, l2, J, near.rotation);
+
+  // @ts-expect-error misspelt option
+  f.toEuler('ZYX', { alternate: true });
+  // @ts-expect-error many vectors give an array, not one vector
+  const wrong: Vector3 = f.apply([[1, 2, 3]]);
+  // @ts-expect-error a count gives an array
+  const notOne: Rotation = R.random(3);
+  // @ts-expect-error slerp needs t
+  f.slerp(g);
+  console.log(wrong, notOne);
 
   // @ts-expect-error a string is not a quaternion
   R.fromQuaternion('x');
