@@ -94,7 +94,9 @@ void angle_between(Address a, std::size_t as, Address b, std::size_t bs, std::si
 const double* maybe_in(Address a) { return a ? in(a) : nullptr; }
 double* maybe_out(Address a) { return a ? out(a) : nullptr; }
 
-int from_mrp(Address i, std::size_t n, Address q) { return report(rotcalc::from_mrp(in(i), n, out(q))); }
+int from_mrp(Address i, std::size_t n, Address q) {
+  return report(rotcalc::from_mrp(in(i), n, out(q)));
+}
 void to_mrp(Address q, std::size_t n, Address o) { rotcalc::to_mrp(in(q), n, out(o)); }
 int from_rodrigues(Address i, std::size_t n, Address q) {
   return report(rotcalc::from_rodrigues(in(i), n, out(q)));
@@ -145,7 +147,9 @@ int nearest_rotations(Address m, std::size_t n, double scale, Address q, Address
 }
 void hat(Address e, std::size_t n, Address o) { rotcalc::hat(in(e), n, out(o)); }
 void vee(Address m, std::size_t n, Address o) { rotcalc::vee(in(m), n, out(o)); }
-int exp_map(Address e, std::size_t n, Address o) { return report(rotcalc::exp_map(in(e), n, out(o))); }
+int exp_map(Address e, std::size_t n, Address o) {
+  return report(rotcalc::exp_map(in(e), n, out(o)));
+}
 int log_map(Address m, std::size_t n, double tolerance, Address o) {
   return report(rotcalc::log_map(in(m), n, tolerance, out(o)));
 }

@@ -22,11 +22,10 @@ Vector3 unit(const Vector3& v) {
 }
 }  // namespace
 
-Status rotation_between_vectors(const Vector3& from, const Vector3& to, Quaternion& q,
-                                int* which) {
+Status rotation_between_vectors(const Vector3& from, const Vector3& to, Quaternion& q, int* which) {
   const Vector3* in[2] = {&from, &to};
   for (int k = 0; k < 2; ++k) {
-    const Status s = !in[k]->allFinite() ? Status::non_finite
+    const Status s = !in[k]->allFinite()      ? Status::non_finite
                      : max_abs(*in[k]) == 0.0 ? Status::zero_norm
                                               : Status::ok;
     if (s != Status::ok) {
@@ -37,7 +36,7 @@ Status rotation_between_vectors(const Vector3& from, const Vector3& to, Quaterni
   const Vector3 u = unit(from), v = unit(to);
   const double d = u.dot(v);
   Vector3 axis = d >= 0.0 ? u.cross(v - u) : u.cross(v + u);  // both equal u x v
-  double half = std::atan2((u - v).norm(), (u + v).norm());  // theta / 2 in [0, pi/2]
+  double half = std::atan2((u - v).norm(), (u + v).norm());   // theta / 2 in [0, pi/2]
   if (max_abs(axis) == 0.0) {
     if (d > 0.0) {  // parallel
       q = Quaternion{};

@@ -249,7 +249,8 @@ void to_euler_alternative(const EulerSequence& seq, const double* q, std::size_t
 }
 
 void magnitudes(const double* q, std::size_t n, double scale, double* out) {
-  for (std::size_t i = 0; i < n; ++i) out[i] = angle_axis_from_quaternion(load(q + 4 * i)).angle / scale;
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = angle_axis_from_quaternion(load(q + 4 * i)).angle / scale;
 }
 
 BatchResult power(const double* q, std::size_t q_stride, const double* t, std::size_t t_stride,
@@ -363,8 +364,8 @@ BatchResult from_two_vectors(const double* from, std::size_t from_stride, const 
   for (std::size_t i = 0; i < n; ++i) {
     Quaternion r;
     int which = 0;
-    const Status s =
-        rotation_between_vectors(load3(from + from_stride * i), load3(to + to_stride * i), r, &which);
+    const Status s = rotation_between_vectors(load3(from + from_stride * i),
+                                              load3(to + to_stride * i), r, &which);
     if (s != Status::ok) return fail(s, i, which);
     store(r, q + 4 * i);
   }

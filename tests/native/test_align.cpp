@@ -30,7 +30,8 @@ Vector3 unit(const Vector3& v) { return (v / v.cwiseAbs().maxCoeff()).normalized
 
 void expect_takes(const Vector3& from, const Vector3& to, double tol) {
   Quaternion q;
-  ASSERT_EQ(rotation_between_vectors(from, to, q), Status::ok) << from.transpose() << " -> " << to.transpose();
+  ASSERT_EQ(rotation_between_vectors(from, to, q), Status::ok)
+      << from.transpose() << " -> " << to.transpose();
   const Vector3 u = unit(from), v = unit(to);
   EXPECT_LE((rotate(q, u) - v).norm(), tol) << from.transpose() << " -> " << to.transpose();
   // Least angle: the angle between the two directions, no more.
@@ -56,7 +57,8 @@ TEST(TwoVectors, ParallelAntiParallelAndNearlySo) {
   ASSERT_EQ(rotation_between_vectors(u, 5 * u, q), Status::ok);
   EXPECT_EQ(q.w, 1.0);
   // Exactly anti-parallel: a half turn about an axis perpendicular to u.
-  for (const Vector3& v : {Vector3(1, 2, 3), Vector3(1, 0, 0), Vector3(0, 0, -2), Vector3(1e-300, 0, 1e-300)}) {
+  for (const Vector3& v :
+       {Vector3(1, 2, 3), Vector3(1, 0, 0), Vector3(0, 0, -2), Vector3(1e-300, 0, 1e-300)}) {
     ASSERT_EQ(rotation_between_vectors(v, -v, q), Status::ok);
     EXPECT_NEAR(std::abs(q.w), 0.0, eps);
     EXPECT_LE((rotate(q, unit(v)) + unit(v)).norm(), 4 * eps);
@@ -75,11 +77,14 @@ TEST(TwoVectors, ParallelAntiParallelAndNearlySo) {
 TEST(TwoVectors, Errors) {
   Quaternion q;
   int which = -1;
-  EXPECT_EQ(rotation_between_vectors(Vector3::Zero(), Vector3::UnitX(), q, &which), Status::zero_norm);
+  EXPECT_EQ(rotation_between_vectors(Vector3::Zero(), Vector3::UnitX(), q, &which),
+            Status::zero_norm);
   EXPECT_EQ(which, 0);
-  EXPECT_EQ(rotation_between_vectors(Vector3::UnitX(), Vector3::Zero(), q, &which), Status::zero_norm);
+  EXPECT_EQ(rotation_between_vectors(Vector3::UnitX(), Vector3::Zero(), q, &which),
+            Status::zero_norm);
   EXPECT_EQ(which, 1);
-  EXPECT_EQ(rotation_between_vectors(Vector3(NAN, 0, 0), Vector3::UnitX(), q, &which), Status::non_finite);
+  EXPECT_EQ(rotation_between_vectors(Vector3(NAN, 0, 0), Vector3::UnitX(), q, &which),
+            Status::non_finite);
   EXPECT_EQ(which, 0);
 }
 
@@ -91,14 +96,16 @@ struct Fit {
   Status status;
 };
 
-Fit align(const std::vector<Vector3>& a, const std::vector<Vector3>& b, const std::vector<double>& w) {
+Fit align(const std::vector<Vector3>& a, const std::vector<Vector3>& b,
+          const std::vector<double>& w) {
   AlignmentSums S;
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(add_pair(S, a[i], b[i], w[i]), Status::ok);
   Fit f;
   f.status = solve_alignment(S, f.a);
   double residual = 0;
   if (f.status == Status::ok)
-    for (std::size_t i = 0; i < a.size(); ++i) add_residual(S, f.a.rotation, a[i], b[i], w[i], residual);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      add_residual(S, f.a.rotation, a[i], b[i], w[i], residual);
   f.rmsd = rmsd(S, residual);
   return f;
 }
@@ -181,9 +188,11 @@ TEST(Align, ScaleAndChunkingDoNotChangeTheRotation) {
          small[align_sums_size] = {};
   ASSERT_EQ(align_accumulate(a.data(), b.data(), w.data(), N, one).status, Status::ok);
   ASSERT_EQ(align_accumulate(a.data(), b.data(), w.data(), 13, chunked).status, Status::ok);
-  ASSERT_EQ(align_accumulate(a.data() + 39, b.data() + 39, w.data() + 13, N - 13, chunked).status, Status::ok);
+  ASSERT_EQ(align_accumulate(a.data() + 39, b.data() + 39, w.data() + 13, N - 13, chunked).status,
+            Status::ok);
   ASSERT_EQ(align_accumulate(a_big.data(), b_big.data(), w_big.data(), N, big).status, Status::ok);
-  ASSERT_EQ(align_accumulate(a_small.data(), b_small.data(), w.data(), N, small).status, Status::ok);
+  ASSERT_EQ(align_accumulate(a_small.data(), b_small.data(), w.data(), N, small).status,
+            Status::ok);
   double o1[15], o2[15], o3[15], o4[15];
   ASSERT_EQ(align_solve(one, o1).status, Status::ok);
   ASSERT_EQ(align_solve(chunked, o2).status, Status::ok);
@@ -200,7 +209,8 @@ TEST(Align, ScaleAndChunkingDoNotChangeTheRotation) {
   // rmsd by its definition, computed directly.
   double num = 0, den = 0;
   for (std::size_t i = 0; i < N; ++i) {
-    const Vector3 ai(a[3 * i], a[3 * i + 1], a[3 * i + 2]), bi(b[3 * i], b[3 * i + 1], b[3 * i + 2]);
+    const Vector3 ai(a[3 * i], a[3 * i + 1], a[3 * i + 2]),
+        bi(b[3 * i], b[3 * i + 1], b[3 * i + 2]);
     num += w[i] * (ai - rotate(q1, bi)).squaredNorm();
     den += w[i];
   }
@@ -210,7 +220,8 @@ TEST(Align, ScaleAndChunkingDoNotChangeTheRotation) {
   // it is 1e300 times larger.
   ASSERT_EQ(o1[5], 1.0);
   ASSERT_EQ(o4[5], 1.0);
-  for (int k = 0; k < 9; ++k) EXPECT_NEAR(o4[6 + k] * 1e-300, o1[6 + k], 1e-12 * std::abs(o1[6 + k]));
+  for (int k = 0; k < 9; ++k)
+    EXPECT_NEAR(o4[6 + k] * 1e-300, o1[6 + k], 1e-12 * std::abs(o1[6 + k]));
   EXPECT_LE(angle_between(q1, {o4[0], o4[1], o4[2], o4[3]}), 16 * eps);
 }
 

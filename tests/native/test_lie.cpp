@@ -46,7 +46,8 @@ TEST(Lie, HatAndVee) {
   EXPECT_LE((hat(e) * w - e.cross(w)).norm(), 2 * eps);  // [e]x w = e x w, eq. 1.7
   EXPECT_EQ(vee(hat(e)), e);
   Matrix3 M = hat(e);
-  M += Matrix3::Identity() * 5 + Vector3(1, 2, 3) * Vector3(1, 2, 3).transpose();  // a symmetric part
+  M += Matrix3::Identity() * 5 +
+       Vector3(1, 2, 3) * Vector3(1, 2, 3).transpose();  // a symmetric part
   EXPECT_LE((vee(M) - e).norm(), 2 * eps);
 }
 
@@ -69,7 +70,8 @@ TEST(Lie, JacobianIdentities) {
     const Matrix3 Jli = J(JacobianKind::left_inverse, e), Jri = J(JacobianKind::right_inverse, e);
     const double s = std::max(1.0, e.squaredNorm());
     EXPECT_LE(max_abs(Jl, expm(e) * Jr), 16 * eps * s) << e.transpose();  // J_l = R J_r
-    EXPECT_LE(max_abs(J(JacobianKind::left, -e), Jr), 4 * eps * s) << e.transpose();  // J_l(-e) = J_r(e)
+    EXPECT_LE(max_abs(J(JacobianKind::left, -e), Jr), 4 * eps * s)
+        << e.transpose();  // J_l(-e) = J_r(e)
     EXPECT_LE(max_abs(Jl.transpose(), Jr), 4 * eps * s);
     EXPECT_LE(max_abs(Jl * Jli, Matrix3::Identity()), 64 * eps * s) << e.transpose();
     EXPECT_LE(max_abs(Jr * Jri, Matrix3::Identity()), 64 * eps * s) << e.transpose();
@@ -84,8 +86,10 @@ TEST(Lie, SmallAngleLimits) {
     EXPECT_EQ(J(k, Vector3::Zero()), Matrix3::Identity());
   const Vector3 e(1e-9, -2e-9, 3e-9);
   // The next terms are B [e]x^2 and C [e]x^2, of size |e|^2/6 and |e|^2/12.
-  EXPECT_LE(max_abs(J(JacobianKind::left, e), Matrix3::Identity() + 0.5 * hat(e)), e.squaredNorm() / 6);
-  EXPECT_LE(max_abs(J(JacobianKind::left_inverse, e), Matrix3::Identity() - 0.5 * hat(e)), e.squaredNorm() / 12);
+  EXPECT_LE(max_abs(J(JacobianKind::left, e), Matrix3::Identity() + 0.5 * hat(e)),
+            e.squaredNorm() / 6);
+  EXPECT_LE(max_abs(J(JacobianKind::left_inverse, e), Matrix3::Identity() - 0.5 * hat(e)),
+            e.squaredNorm() / 12);
 }
 
 TEST(Lie, LeftJacobianIsTheDerivativeOfExp) {

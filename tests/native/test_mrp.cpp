@@ -18,52 +18,52 @@ Quaternion from(const Fixture& f) {
   return q;
 }
 
-class MrpFixture : public ::testing::TestWithParam<Fixture> {};
-
-TEST_P(MrpFixture, MrpIsAxisTimesTanQuarterAngleAndShortest) {
-  const Fixture& f = GetParam();
-  const Vector3 p = mrp_from_quaternion(from(f));
-  EXPECT_LE(p.norm(), 1.0 + 2 * eps);
-  // The fixture angles are in [0, pi], where the canonical q (w >= 0) has the
-  // fixture's own axis (w = cos(pi/2) = 6e-17 > 0 even at the double pi).
-  const Vector3 expected = std::tan(f.angle / 4) * f.axis;
-  EXPECT_LE((p - expected).norm(), 4 * eps * std::max(expected.norm(), 1e-300)) << p.transpose();
-}
-
-TEST_P(MrpFixture, MrpRoundTripAndShadowNameTheSameRotation) {
-  const Quaternion q = from(GetParam());
-  const Vector3 p = mrp_from_quaternion(q);
-  Quaternion back;
-  ASSERT_EQ(quaternion_from_mrp(p, back), Status::ok);
-  EXPECT_LE(angle_between(q, back), 8 * eps);
-  if (p.norm() > 1e-150) {
-    const Vector3 shadow = -p / p.squaredNorm();  // |shadow| = 1/|p| >= 1
-    ASSERT_EQ(quaternion_from_mrp(shadow, back), Status::ok);
-    EXPECT_LE(angle_between(q, back), 8 * eps);
+// Every property runs over every fixture inside one test: one ctest process
+// each (gtest_discover_tests), not one per fixture, keeps the suite fast.
+TEST(Mrp, MrpIsAxisTimesTanQuarterAngleAndShortest) {
+  for (const Fixture& f : fixtures()) {
+    SCOPED_TRACE(f.name);
+    const Vector3 p = mrp_from_quaternion(from(f));
+    EXPECT_LE(p.norm(), 1.0 + 2 * eps);
+    // The fixture angles are in [0, pi], where the canonical q (w >= 0) has the
+    // fixture's own axis (w = cos(pi/2) = 6e-17 > 0 even at the double pi).
+    const Vector3 expected = std::tan(f.angle / 4) * f.axis;
+    EXPECT_LE((p - expected).norm(), 4 * eps * std::max(expected.norm(), 1e-300)) << p.transpose();
   }
 }
 
-TEST_P(MrpFixture, RodriguesIsAxisTimesTanHalfAngle) {
-  const Fixture& f = GetParam();
-  const Quaternion q = from(f);
-  Vector3 g;
-  ASSERT_EQ(rodrigues_from_quaternion(q, g), Status::ok);
-  const Vector3 expected = std::tan(f.angle / 2) * f.axis;
-  // Both sides are tan of the same double theta/2 (cos(theta/2) is accurate
-  // to an ulp relative even near pi/2), so the comparison is relative.
-  const double tol = 8 * eps * std::max(expected.norm(), 1e-300);
-  EXPECT_LE((g - expected).norm(), tol) << g.transpose();
-  Quaternion back;
-  ASSERT_EQ(quaternion_from_rodrigues(g, back), Status::ok);
-  EXPECT_LE(angle_between(q, back), 8 * eps);
+TEST(Mrp, MrpRoundTripAndShadowNameTheSameRotation) {
+  for (const Fixture& f : fixtures()) {
+    SCOPED_TRACE(f.name);
+    const Quaternion q = from(f);
+    const Vector3 p = mrp_from_quaternion(q);
+    Quaternion back;
+    ASSERT_EQ(quaternion_from_mrp(p, back), Status::ok);
+    EXPECT_LE(angle_between(q, back), 8 * eps);
+    if (p.norm() > 1e-150) {
+      const Vector3 shadow = -p / p.squaredNorm();  // |shadow| = 1/|p| >= 1
+      ASSERT_EQ(quaternion_from_mrp(shadow, back), Status::ok);
+      EXPECT_LE(angle_between(q, back), 8 * eps);
+    }
+  }
 }
 
-INSTANTIATE_TEST_SUITE_P(Fixtures, MrpFixture, ::testing::ValuesIn(fixtures()), [](const auto& info) {
-  std::string s = info.param.name;
-  for (char& c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return s;
-});
+TEST(Mrp, RodriguesIsAxisTimesTanHalfAngle) {
+  for (const Fixture& f : fixtures()) {
+    SCOPED_TRACE(f.name);
+    const Quaternion q = from(f);
+    Vector3 g;
+    ASSERT_EQ(rodrigues_from_quaternion(q, g), Status::ok);
+    const Vector3 expected = std::tan(f.angle / 2) * f.axis;
+    // Both sides are tan of the same double theta/2 (cos(theta/2) is accurate
+    // to an ulp relative even near pi/2), so the comparison is relative.
+    const double tol = 8 * eps * std::max(expected.norm(), 1e-300);
+    EXPECT_LE((g - expected).norm(), tol) << g.transpose();
+    Quaternion back;
+    ASSERT_EQ(quaternion_from_rodrigues(g, back), Status::ok);
+    EXPECT_LE(angle_between(q, back), 8 * eps);
+  }
+}
 
 TEST(Mrp, NinetyDegreesAboutZByHand) {
   Quaternion q;

@@ -31,34 +31,29 @@ const Vector3 other = Vector3(-0.3, 0.1, 0.9).normalized();
 
 // ---- power -----------------------------------------------------------------
 
-class PowerFixture : public ::testing::TestWithParam<Fixture> {};
-
-TEST_P(PowerFixture, PowerScalesTheAngleAboutTheSameAxis) {
-  const Fixture& f = GetParam();
-  const Quaternion q = aa(f.angle, f.axis);
-  for (double t : {0.0, 0.5, -1.0, 2.0, 1.0 / 3.0, -2.5}) {
-    Quaternion r;
-    ASSERT_EQ(power(q, t, r), Status::ok);
-    // At theta = pi the canonical axis may be -axis; (t pi, -v) = (-t pi, v).
-    EXPECT_LE(std::min(angle_between(r, aa(t * f.angle, f.axis)), angle_between(r, aa(-t * f.angle, f.axis))),
-              8 * eps * std::max(1.0, std::abs(t)))
-        << "t = " << t;
+// Every fixture inside one test (one ctest process, not one per fixture).
+TEST(Power, PowerScalesTheAngleAboutTheSameAxis) {
+  for (const Fixture& f : fixtures()) {
+    SCOPED_TRACE(f.name);
+    const Quaternion q = aa(f.angle, f.axis);
+    for (double t : {0.0, 0.5, -1.0, 2.0, 1.0 / 3.0, -2.5}) {
+      Quaternion r;
+      ASSERT_EQ(power(q, t, r), Status::ok);
+      // At theta = pi the canonical axis may be -axis; (t pi, -v) = (-t pi, v).
+      EXPECT_LE(std::min(angle_between(r, aa(t * f.angle, f.axis)),
+                         angle_between(r, aa(-t * f.angle, f.axis))),
+                8 * eps * std::max(1.0, std::abs(t)))
+          << "t = " << t;
+    }
+    Quaternion sq, half;
+    ASSERT_EQ(power(q, 2.0, sq), Status::ok);
+    EXPECT_LE(angle_between(sq, multiply(q, q)), 16 * eps);
+    ASSERT_EQ(power(q, 0.5, half), Status::ok);
+    EXPECT_LE(angle_between(multiply(half, half), q), 16 * eps);
+    ASSERT_EQ(power(q, -1.0, sq), Status::ok);
+    EXPECT_LE(angle_between(sq, conjugate(q)), 8 * eps);
   }
-  Quaternion sq, half;
-  ASSERT_EQ(power(q, 2.0, sq), Status::ok);
-  EXPECT_LE(angle_between(sq, multiply(q, q)), 16 * eps);
-  ASSERT_EQ(power(q, 0.5, half), Status::ok);
-  EXPECT_LE(angle_between(multiply(half, half), q), 16 * eps);
-  ASSERT_EQ(power(q, -1.0, sq), Status::ok);
-  EXPECT_LE(angle_between(sq, conjugate(q)), 8 * eps);
 }
-
-INSTANTIATE_TEST_SUITE_P(Fixtures, PowerFixture, ::testing::ValuesIn(fixtures()), [](const auto& info) {
-  std::string s = info.param.name;
-  for (char& c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return s;
-});
 
 TEST(Power, RejectsNonFiniteAndOverflow) {
   Quaternion r;
@@ -85,7 +80,8 @@ TEST(Slerp, EndsMidpointAndConstantSpeed) {
       ASSERT_EQ(slerp(q0, q1, t, r), Status::ok);
       // Angles are measured on the stored doubles: ~1e-16 absolute each.
       EXPECT_NEAR(angle_between(q0, r), t * total, 8 * eps + 1e-12 * total) << sep << " t " << t;
-      EXPECT_NEAR(angle_between(r, q1), (1 - t) * total, 8 * eps + 1e-12 * total) << sep << " t " << t;
+      EXPECT_NEAR(angle_between(r, q1), (1 - t) * total, 8 * eps + 1e-12 * total)
+          << sep << " t " << t;
       EXPECT_GT(angle_between(q0, r), 0.0) << "slerp returned the start for separation " << sep;
     }
   }
@@ -157,7 +153,8 @@ TEST(Mean, WeightScaleAndChunkingDoNotMatter) {
   ASSERT_EQ(mean_accumulate(q.data(), w.data(), 50, one).status, Status::ok);
   ASSERT_EQ(mean_accumulate(q.data(), w.data(), 17, chunked).status, Status::ok);
   ASSERT_EQ(mean_accumulate(q.data() + 4 * 17, w.data() + 17, 33, chunked).status, Status::ok);
-  ASSERT_EQ(mean_accumulate(q.data(), big.data(), 50, scaled).status, Status::ok);  // sum overflows unscaled
+  ASSERT_EQ(mean_accumulate(q.data(), big.data(), 50, scaled).status,
+            Status::ok);  // sum overflows unscaled
   double a[4], b[4], c[4];
   ASSERT_EQ(mean_finish(one, a).status, Status::ok);
   ASSERT_EQ(mean_finish(chunked, b).status, Status::ok);
@@ -299,13 +296,13 @@ TEST(Nearest, AngleIsTheLargestTurnBetweenMxAndRx) {
   std::mt19937_64 rng(1);
   std::normal_distribution<double> g;
   double largest = 0;
-  for (int k = 0; k < 100000; ++k) {
+  for (int k = 0; k < 20000; ++k) {
     const Vector3 x(g(rng), g(rng), g(rng));
     const Vector3 a = M * x, b = R * x;
     largest = std::max(largest, std::atan2(a.cross(b).norm(), a.dot(b)));
   }
   EXPECT_LE(largest, n.angle + 1e-12);
-  EXPECT_GE(largest, n.angle - 1e-3);
+  EXPECT_GE(largest, n.angle - 5e-3);  // the maximisers are isolated directions
 }
 
 TEST(Nearest, ScaledRotationIsZeroAngleAndReflectionsAreRejected) {

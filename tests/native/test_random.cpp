@@ -19,16 +19,21 @@ namespace {
 TEST(Random, SplitMix64ReferenceOutputs) {
   // Vigna's splitmix64.c seeded with 1234567 (the widely published vector).
   std::uint64_t state = 1234567;
-  const std::uint64_t expected[] = {6457827717110365317ULL, 3203168211198807973ULL, 9817491932198370423ULL,
-                                    4593380528125082431ULL, 16408922859458223821ULL};
+  const std::uint64_t expected[] = {6457827717110365317ULL, 3203168211198807973ULL,
+                                    9817491932198370423ULL, 4593380528125082431ULL,
+                                    16408922859458223821ULL};
   for (std::uint64_t e : expected) EXPECT_EQ(splitmix64(state), e);
 }
 
 TEST(Random, Xoshiro256StarStarReferenceOutputs) {
   // xoshiro256starstar.c from the state {1, 2, 3, 4} (as in rand_xoshiro's tests).
   Xoshiro256 g{{1, 2, 3, 4}};
-  const std::uint64_t expected[] = {11520ULL, 0ULL, 1509978240ULL, 1215971899390074240ULL,
-                                    1216172134540287360ULL, 607988272756665600ULL};
+  const std::uint64_t expected[] = {11520ULL,
+                                    0ULL,
+                                    1509978240ULL,
+                                    1215971899390074240ULL,
+                                    1216172134540287360ULL,
+                                    607988272756665600ULL};
   for (std::uint64_t e : expected) EXPECT_EQ(g.next(), e);
 }
 
