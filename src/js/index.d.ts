@@ -113,9 +113,9 @@ export declare class Rotation {
   /** fromMatrix(m, { orthonormalize: true }) plus how far m was from the result. */
   static nearest(m: MatrixInput, options?: DegreesOption): NearestRotation;
   /** Weighted chordal L2 mean (top eigenvector of sum w_i q_i q_i^T). Empty input, bad or all-zero weights -> error. */
-  static mean(rotations: readonly Rotation[], weights?: NumberList): Rotation;
+  static mean(rotations: readonly Rotation[], weights?: NumberList | null): Rotation;
   /** The rotation best mapping the vectors b onto the vectors a (Kabsch/Wahba), as SciPy's align_vectors(a, b). */
-  static alignVectors(a: ArrayLike<NumberList>, b: ArrayLike<NumberList>, weights?: NumberList): VectorAlignment;
+  static alignVectors(a: ArrayLike<NumberList>, b: ArrayLike<NumberList>, weights?: NumberList | null): VectorAlignment;
   /** One Haar-uniform random rotation; seed: an integer in [0, 2^53 - 1] for a reproducible result. */
   static random(count?: undefined | null, seed?: number): Rotation;
   /** count Haar-uniform random rotations; random(n, s) is the first n of random(n + k, s). */

@@ -348,6 +348,7 @@ export class Rotation {
     const n = rotations.length;
     if (n === 0) throw new RangeError(`${where}: rotations is empty; the mean of no rotations is undefined`);
     for (let i = 0; i < n; ++i) check.rotation(where, `rotations[${i}]`, rotations[i], Rotation);
+    if (weights === null) weights = undefined; // null or omitted: all 1
     if (weights !== undefined) check.weights(where, 'weights', weights, n, 'rotation');
     const chunk = Math.floor(core.half / 5);
     const wIndex = core.inIndex + 4 * chunk;
@@ -387,6 +388,7 @@ export class Rotation {
     if (b.length !== n) {
       throw new TypeError(`${where}: a and b must hold the same number of vectors, got ${n} and ${b.length}`);
     }
+    if (weights === null) weights = undefined; // null or omitted: all 1
     if (weights !== undefined) check.weights(where, 'weights', weights, n, 'vector pair');
     const chunk = Math.floor(core.half / 7);
     const aIndex = core.inIndex, bIndex = aIndex + 3 * chunk, wIndex = bIndex + 3 * chunk;

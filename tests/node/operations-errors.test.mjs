@@ -46,6 +46,7 @@ test('mean: empty, not rotations, weights of the wrong length, NaN, negative, al
   throwsWith(() => Rotation.mean([r, I], [1, -2]), RangeError, /weights\[1\] must be >= 0, got -2/);
   throwsWith(() => Rotation.mean([r, I], [0, 0]), RangeError, /weights are all zero/);
   throwsWith(() => Rotation.mean([r, I], [1, '1']), TypeError, /weights\[1\] must be a number, got "1"/);
+  assert.ok(Rotation.mean([r, I], null).equals(Rotation.mean([r, I]), 0)); // null: all weights 1
 });
 
 test('alignVectors: empty, mismatched lengths, zero vectors, NaN, bad weights', () => {
