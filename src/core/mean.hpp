@@ -22,8 +22,9 @@ struct MeanSums {
 // Status::bad_argument otherwise; the sums are then unchanged).
 Status add_to_mean(MeanSums& sums, const Quaternion& q, double w);
 
-// The canonical eigenvector of M's largest eigenvalue (Eigen's
-// SelfAdjointEigenSolver, then normalised). Status::zero_norm when no
+// The canonical eigenvector of M's largest eigenvalue (M is positive
+// semi-definite, so it is the first singular vector of Eigen's JacobiSVD;
+// see mean.cpp for why not SelfAdjointEigenSolver), normalised. Status::zero_norm when no
 // positive weight was added (empty input or all weights zero).
 // When the largest eigenvalue is repeated (e.g. two rotations a half turn
 // apart with equal weights) the mean is not unique; one of the minimisers
