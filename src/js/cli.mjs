@@ -31,6 +31,8 @@ KIND (what VALUES are):
   rotvec              3 numbers: the rotation (Euler) vector e = angle * unit axis
   euler:SEQ           3 angles; SEQ is 3 letters of x, y, z: lower case = extrinsic
                       (fixed axes), upper case = intrinsic (moving axes), e.g. euler:ZYX
+  mrp                 3 numbers: modified Rodrigues parameters p = unit axis * tan(angle/4)
+  rodrigues, gibbs    3 numbers: the Rodrigues (Gibbs) vector g = unit axis * tan(angle/2)
   auto                let the text say (9 numbers, a JSON object such as
                       {"quaternion": [...]}, a ROS orientation block)
 VALUES may be separate numbers or one quoted text in any format the calculator's
@@ -39,13 +41,14 @@ numbers may carry deg, ° or rad. Negative numbers work as arguments.
 
 TARGET (what to print; default all):
   quat, matrix, angle-axis, axis-angle, pairs (both angle-axis pairs), rotvec,
-  euler:SEQ, all (every representation, both angle-axis pairs, euler:ZYX and the
-  input's own sequence)
+  mrp, rodrigues (none for a half turn), euler:SEQ, all (every representation,
+  both angle-axis pairs, euler:ZYX and the input's own sequence)
 
 options:
   -t, --to TARGET       targets, comma-separated or repeated
   -d, --degrees         angles in degrees, in and out (default radians)
       --scalar-last     quaternions as [x, y, z, w] (ROS, SciPy, three.js), in and out
+      --alternative     Euler targets give the second solution (MATLAB's eulAlt)
       --orthonormalize  accept a matrix that is not quite a rotation: use the nearest one
       --tolerance T     largest accepted ||R^T R - I|| for a matrix (default 1e-6)
       --format F        text (default), csv or json
@@ -84,6 +87,7 @@ const OPTIONS = {
   json: { type: 'boolean' },
   header: { type: 'boolean' },
   precision: { type: 'string' },
+  alternative: { type: 'boolean' },
   'skip-bad': { type: 'boolean' },
   progress: { type: 'boolean' },
   'no-progress': { type: 'boolean' },
@@ -139,6 +143,8 @@ const INPUT_NAMES = {
   'angle-axis': 'angleAxis',
   'axis-angle': 'axisAngle',
   rotvec: 'rotationVector', 'rotation-vector': 'rotationVector',
+  mrp: 'mrp',
+  rodrigues: 'rodrigues', gibbs: 'rodrigues',
   auto: 'auto',
 };
 
@@ -157,7 +163,7 @@ function inputKind(word, flags) {
   }
   const kind = INPUT_NAMES[lower];
   if (!kind) {
-    throw new UsageError(`unknown input kind ${JSON.stringify(word)}: use quat, matrix, angle-axis, axis-angle, rotvec, euler:SEQ or auto`);
+    throw new UsageError(`unknown input kind ${JSON.stringify(word)}: use quat, matrix, angle-axis, axis-angle, rotvec, euler:SEQ, mrp, rodrigues or auto`);
   }
   const matrixOptions = { orthonormalize: Boolean(flags.orthonormalize), tolerance: flags.toleranceValue };
   switch (kind) {
@@ -181,6 +187,10 @@ function inputKind(word, flags) {
         name: 'rotvec', parse: 'rotationVector', angles: true, width: 3,
         build: (R, v, o) => R.fromRotationVector(v, o), batch: (RA, flat, o) => RA.fromRotationVectors(flat, o),
       };
+    case 'mrp':
+      return { name: 'mrp', parse: 'mrp', angles: false, width: 3, build: (R, v) => R.fromMRP(v) };
+    case 'rodrigues':
+      return { name: 'rodrigues', parse: 'rodrigues', angles: false, width: 3, build: (R, v) => R.fromRodrigues(v) };
     default:
       return { name: 'auto', parse: null, angles: null, matrixOptions };
   }
@@ -188,6 +198,7 @@ function inputKind(word, flags) {
 
 const PARSER_KIND_NAMES = {
   quaternion: 'a quaternion', matrix: 'a matrix', angleAxis: 'an angle-axis', rotationVector: 'a rotation vector', euler: 'an Euler angle triple',
+  mrp: 'an MRP vector', rodrigues: 'a Rodrigues vector',
 };
 
 /**
@@ -203,7 +214,7 @@ function readRotation(text, input, flags) {
       : (flags['scalar-last'] ? { scalarFirst: false } : {}));
   } catch (e) {
     // The parser names its kinds as the facade does (rotationVector); say them as the CLI does.
-    throw new InputError(e.message.replace(/\b(?:an? )(quaternion|matrix|angleAxis|rotationVector|euler)\b/g, (_, k) => PARSER_KIND_NAMES[k]));
+    throw new InputError(e.message.replace(/\b(?:an? )(quaternion|matrix|angleAxis|rotationVector|euler|mrp|rodrigues)\b/g, (_, k) => PARSER_KIND_NAMES[k]));
   }
   let kind = input;
   if (!input.parse) {
@@ -211,7 +222,7 @@ function readRotation(text, input, flags) {
       throw new InputError(`${parsed.values.length} numbers fit several representations (${parsed.choices.map((c) => c.label).join('; ')}): name the kind instead of auto`);
     }
     if (parsed.kind === 'euler') throw new InputError('the text holds Euler angles: give the kind as euler:SEQ, e.g. euler:ZYX');
-    const auto = { quaternion: 'quaternion', matrix: 'matrix', angleAxis: 'angle-axis', rotationVector: 'rotvec' }[parsed.kind];
+    const auto = { quaternion: 'quaternion', matrix: 'matrix', angleAxis: 'angle-axis', rotationVector: 'rotvec', mrp: 'mrp', rodrigues: 'rodrigues' }[parsed.kind];
     if (!auto) throw new InputError(`the text holds a ${parsed.kind}, which this version of rotcalc cannot read`);
     kind = inputKind(auto, flags);
   }
@@ -244,6 +255,8 @@ const TARGET_NAMES = {
   'axis-angle': 'axis-angle',
   pairs: 'pairs', 'angle-axis-pairs': 'pairs',
   rotvec: 'rotvec', 'rotation-vector': 'rotvec',
+  mrp: 'mrp',
+  rodrigues: 'rodrigues', gibbs: 'rodrigues',
 };
 
 const PAIR_NOTES = {
@@ -258,7 +271,7 @@ const PAIR_NOTES = {
  * note of the text layout.
  */
 function target(id, ctx) {
-  const { degrees, scalarFirst } = ctx;
+  const { degrees, scalarFirst, alternative } = ctx;
   const unit = degrees ? 'deg' : 'rad';
   const d = { degrees };
   switch (id) {
@@ -310,37 +323,69 @@ function target(id, ctx) {
         batch: (rs) => rs.toRotationVectors(d),
       };
     }
+    case 'mrp': {
+      const row = (r) => r.toMRP();
+      return {
+        key: 'mrp', label: 'MRP p = v·tan(θ/4)', angles: false,
+        columns: ['px', 'py', 'pz'], row, json: row, block: (r) => ({ rows: [row(r)] }),
+      };
+    }
+    case 'rodrigues': {
+      // A half turn has no Rodrigues vector (tan(θ/2) is infinite): text says
+      // so, csv leaves the cells empty, json gives null; never a NaN.
+      const value = (r) => {
+        try {
+          return r.toRodrigues();
+        } catch (e) {
+          if (e instanceof RangeError) return null;
+          throw e;
+        }
+      };
+      return {
+        key: 'rodrigues', label: 'Rodrigues g = v·tan(θ/2)', angles: false,
+        columns: ['gx', 'gy', 'gz'],
+        row: (r) => value(r) ?? [null, null, null],
+        json: value,
+        block: (r) => { const g = value(r); return g ? { rows: [g] } : { rows: [[]], note: 'none: a half turn has no Rodrigues vector' }; },
+      };
+    }
     default: { // euler:SEQ
       const seq = id.slice(6);
       const intrinsic = seq === seq.toUpperCase();
+      const options = alternative ? { degrees, alternative } : d;
+      const name = alternative ? `${seq}_alternative` : seq;
       return {
-        key: `euler_${seq}`, label: `euler ${seq} (${intrinsic ? 'intrinsic' : 'extrinsic'}, ${unit})`, angles: true,
-        columns: [1, 2, 3].map((k) => `${seq}_${k}`),
-        row: (r) => r.toEuler(seq, d).angles,
-        batch: (rs) => rs.toEuler(seq, d),
-        json: (r) => r.toEuler(seq, d),
-        block: (r) => { const e = r.toEuler(seq, d); return { rows: [e.angles], note: e.gimbalLock ? 'gimbal lock: the middle angle is at its singular value' : undefined }; },
+        key: `euler_${name}`,
+        label: `euler ${seq} (${intrinsic ? 'intrinsic' : 'extrinsic'}${alternative ? ', second solution' : ''}, ${unit})`, angles: true,
+        columns: [1, 2, 3].map((k) => `${alternative ? `${seq}_alt` : seq}_${k}`),
+        row: (r) => r.toEuler(seq, options).angles,
+        // RotationArray.toEuler gives the first solution only.
+        batch: alternative ? undefined : (rs) => rs.toEuler(seq, d),
+        json: (r) => r.toEuler(seq, options),
+        block: (r) => { const e = r.toEuler(seq, options); return { rows: [e.angles], note: e.gimbalLock ? 'gimbal lock: the middle angle is at its singular value' : undefined }; },
       };
     }
   }
 }
 
+const TARGET_LIST = 'quat, matrix, angle-axis, axis-angle, pairs, rotvec, mrp, rodrigues, euler:SEQ or all';
+
 function targetIds(flags, input) {
   const words = (flags.to ?? ['all']).flatMap((t) => t.split(',')).map((t) => t.trim()).filter((t) => t !== '');
-  if (words.length === 0) throw new UsageError('--to needs a target: quat, matrix, angle-axis, axis-angle, pairs, rotvec, euler:SEQ or all');
+  if (words.length === 0) throw new UsageError(`--to needs a target: ${TARGET_LIST}`);
   const ids = [];
   const add = (id) => { if (!ids.includes(id)) ids.push(id); };
   for (const word of words) {
     const lower = word.toLowerCase();
     if (lower === 'all') {
-      ['quat', 'matrix', 'pairs', 'rotvec', 'euler:ZYX'].forEach(add);
+      ['quat', 'matrix', 'pairs', 'rotvec', 'mrp', 'rodrigues', 'euler:ZYX'].forEach(add);
       if (input.seq) add(`euler:${input.seq}`);
     } else if (lower.startsWith('euler')) {
       add(`euler:${sequenceOf(word, 'target')}`);
     } else if (TARGET_NAMES[lower]) {
       add(TARGET_NAMES[lower]);
     } else {
-      throw new UsageError(`unknown target ${JSON.stringify(word)}: use quat, matrix, angle-axis, axis-angle, pairs, rotvec, euler:SEQ or all`);
+      throw new UsageError(`unknown target ${JSON.stringify(word)}: use ${TARGET_LIST}`);
     }
   }
   return ids;
@@ -631,7 +676,7 @@ export async function main(argv, io) {
     if (!streaming && (flags['skip-bad'] || flags.progress || flags['no-progress'])) {
       throw new UsageError('--skip-bad, --progress and --no-progress apply to - (standard input) only');
     }
-    const ctx = { degrees: Boolean(flags.degrees), scalarFirst: !flags['scalar-last'] };
+    const ctx = { degrees: Boolean(flags.degrees), scalarFirst: !flags['scalar-last'], alternative: Boolean(flags.alternative) };
     const fields = targetIds(flags, input).map((id) => target(id, ctx));
 
     const lib = await init();

@@ -103,6 +103,8 @@ test('issue example 2: a matrix to every representation, with both angle-axis pa
     'angle-axis pairs [θ, axis] (rad)   1.570796327  0  0   1    (general rotation: [θ, v] and [−θ, −v])',
     '                                  -1.570796327  0  0  -1',
     'rotation vector θ·v (rad)         0  0  1.570796327',
+    'MRP p = v·tan(θ/4)                0  0  0.4142135624', // tan(22.5°) = sqrt 2 - 1
+    'Rodrigues g = v·tan(θ/2)          0  0  1', // tan(45°)
     'euler ZYX (intrinsic, rad)        1.570796327  0  0',
     '',
   ].join('\n'));
@@ -149,6 +151,12 @@ test('every input kind reads the same rotation (120 degrees about (1, 1, 1))', a
     ['euler:ZYX', '[90°, 0°, 90°]'],
     ['auto', '[[0,0,1],[1,0,0],[0,1,0]]'],
     ['auto', '{"quaternion": [0.5, 0.5, 0.5, 0.5]}'],
+    // tan(120°/4) = 1/sqrt 3 and tan(120°/2) = sqrt 3, times the axis (1, 1, 1)/sqrt 3.
+    ['mrp', ...[1 / 3, 1 / 3, 1 / 3].map(String)],
+    ['rodrigues', '1', '1', '1'],
+    ['gibbs', '[1, 1, 1]'],
+    ['auto', '{"mrp": [0.3333333333333333, 0.3333333333333333, 0.3333333333333333]}'],
+    ['auto', '{"rodrigues": [1, 1, 1]}'],
   ];
   await all(inputs, async (args) => {
     const out = await json([...args, '--to', 'matrix']);
@@ -159,7 +167,7 @@ test('every input kind reads the same rotation (120 degrees about (1, 1, 1))', a
 test('every target prints the rotation as its representation', async () => {
   const t = CYCLE.angle;
   const [out, euler] = await Promise.all([
-    json(['quat', '0.5', '0.5', '0.5', '0.5', '--to', 'quat,matrix,angle-axis,pairs,rotvec']),
+    json(['quat', '0.5', '0.5', '0.5', '0.5', '--to', 'quat,matrix,angle-axis,pairs,rotvec,mrp,rodrigues']),
     // All 24 Euler conventions in one call.
     json(['quat', '0.5', '0.5', '0.5', '0.5', '--to', ALL_CONVENTIONS.map((seq) => `euler:${seq}`).join(',')]),
   ]);
@@ -170,6 +178,8 @@ test('every target prints the rotation as its representation', async () => {
   assert.equal(out.angle_axis_pairs.kind, 'general');
   assertClose(out.angle_axis_pairs.pairs.map((p) => [p.angle, ...p.axis]), [[t, ...CYCLE.axis], [-t, ...CYCLE.axis.map((x) => -x)]], 1e-15);
   assertClose(out.rotation_vector, CYCLE.axis.map((x) => x * t), 1e-15);
+  assertClose(out.mrp, [1 / 3, 1 / 3, 1 / 3], 1e-15);
+  assertClose(out.rodrigues, [1, 1, 1], 1e-15);
   assert.equal(out.degrees, false);
   assert.equal(Object.keys(euler).length, 24 + 1);
   for (const seq of ALL_CONVENTIONS) {
@@ -200,6 +210,40 @@ test('angle-axis and axis-angle orders, degrees, and the identity and half-turn 
   // Half turn about x: [pi, v] and [pi, -v].
   assert.equal(half.angle_axis_pairs.kind, 'half-turn');
   assertClose(half.angle_axis_pairs.pairs.map((p) => [p.angle, ...p.axis]), [[Math.PI, 1, 0, 0], [Math.PI, -1, 0, 0]], 1e-15);
+});
+
+test('a half turn has no Rodrigues vector: text says so, csv leaves it empty, json gives null', async () => {
+  const [text, csv, out, alone] = await Promise.all([
+    ok(['quat', '0', '1', '0', '0', '--to', 'mrp,rodrigues']),
+    ok(['quat', '0', '1', '0', '0', '--to', 'rodrigues,mrp', '--format', 'csv']),
+    json(['quat', '0', '1', '0', '0', '--to', 'all']),
+    json(['rodrigues', '0', '0', '1e300', '--to', 'rodrigues']),
+  ]);
+  // Half turn about x: p = x tan(45°) = [1, 0, 0].
+  assert.equal(text, 'MRP p = v·tan(θ/4)        1  0  0\nRodrigues g = v·tan(θ/2)      (none: a half turn has no Rodrigues vector)\n');
+  assert.equal(csv, ',,,1,0,0\n');
+  assert.equal(out.rodrigues, null);
+  assertClose(out.mrp, [1, 0, 0], 1e-16);
+  assertClose(alone.rodrigues, [0, 0, 1e300], 1e285);
+});
+
+test('--alternative gives the second Euler solution, which recomposes to the same rotation', async () => {
+  const seqs = ['ZYX', 'xyz', 'ZXZ', 'yzy'];
+  const [primary, second] = await Promise.all([
+    json(['quat', '0.5', '0.5', '0.5', '0.5', '--to', seqs.map((q) => `euler:${q}`).join(',')]),
+    json(['quat', '0.5', '0.5', '0.5', '0.5', '--to', seqs.map((q) => `euler:${q}`).join(','), '--alternative']),
+  ]);
+  for (const seq of seqs) {
+    const a = primary[`euler_${seq}`].angles;
+    const b = second[`euler_${seq}_alternative`].angles;
+    assertClose(eulerMatrix(seq, b), CYCLE.R, 1e-15, seq);
+    // (a + pi, pi - b, c + pi) for Tait-Bryan, (a + pi, -b, c + pi) for proper Euler, wrapped.
+    const proper = seq[0].toLowerCase() === seq[2].toLowerCase();
+    const wrap = (x) => Math.atan2(Math.sin(x), Math.cos(x));
+    assertClose([Math.cos(b[0]), Math.sin(b[0])], [Math.cos(a[0] + Math.PI), Math.sin(a[0] + Math.PI)], 1e-15, seq);
+    assertClose(wrap(b[1]), wrap(proper ? -a[1] : Math.PI - a[1]), 1e-15, seq);
+  }
+  assert.equal(await ok(['euler:ZYX', '90', '0', '0', '-d', '--to', 'euler:ZYX', '--alternative', '-d']), 'euler ZYX (intrinsic, second solution, deg)  -90  180  180\n');
 });
 
 test('--scalar-last reads and writes [x, y, z, w]', async () => {
