@@ -29,9 +29,12 @@ Status normalize(const Quaternion& q, Quaternion& out) {
     return Status::non_finite;
   const double m = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
   if (m == 0.0) return Status::zero_norm;
-  // Two steps (scale, then divide by the norm of the scaled vector) keep
-  // subnormal and huge inputs exact enough to normalise.
-  const Quaternion s{q.w / m, q.x / m, q.y / m, q.z / m};
+  // Scale by a power of two, which is exact, and only where the squares
+  // would overflow or underflow: dividing by m itself rounds every
+  // component once more, up to an ulp of rotation error (accuracy report).
+  const double k = m > 0x1p+500 ? 0x1p-600 : m < 0x1p-500 ? 0x1p+600 : 1.0;
+  const Quaternion s{q.w * k, q.x * k, q.y * k, q.z * k};
+  // One rounding per component; the error of n only scales all four alike.
   const double n = std::sqrt(s.w * s.w + s.x * s.x + s.y * s.y + s.z * s.z);
   out = {s.w / n, s.x / n, s.y / n, s.z / n};
   return Status::ok;
@@ -70,13 +73,20 @@ double angle_between(const Quaternion& a, const Quaternion& b) {
 }
 
 Matrix3 matrix_from_quaternion(const Quaternion& q) {
-  const double xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+  const double ww = q.w * q.w, xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const double xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
   const double wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+  // Homogeneous in q: every entry is divided by the same |q|^2, so the
+  // matrix is R(q / |q|) whatever the last-ulp norm error of q, and
+  // quaternion_from_matrix recovers q's rotation from it. The form
+  // 1 - 2(y^2 + z^2) assumes |q| = 1 exactly and turns a norm error of an
+  // ulp into up to 2 eps on the diagonal (accuracy report: 5 eps -> 1.7 eps).
+  // One reciprocal: its rounding, too, scales all entries alike.
+  const double inv = 1.0 / ((ww + xx) + (yy + zz)), two = 2.0 * inv;
   Matrix3 R;
-  R << 1.0 - 2.0 * (yy + zz), 2.0 * (xy - wz), 2.0 * (xz + wy),  //
-      2.0 * (xy + wz), 1.0 - 2.0 * (xx + zz), 2.0 * (yz - wx),   //
-      2.0 * (xz - wy), 2.0 * (yz + wx), 1.0 - 2.0 * (xx + yy);
+  R << ((ww + xx) - (yy + zz)) * inv, (xy - wz) * two, (xz + wy) * two,  //
+      (xy + wz) * two, ((ww + yy) - (xx + zz)) * inv, (yz - wx) * two,   //
+      (xz - wy) * two, (yz + wx) * two, ((ww + zz) - (xx + yy)) * inv;
   return R.array() + 0.0;  // -0.0 -> +0.0, so printed matrices show no "-0"
 }
 

@@ -30,8 +30,10 @@ Vector3 rotate(const Quaternion& q, const Vector3& v);
 // where acos(|a . b|) would return 0.
 double angle_between(const Quaternion& a, const Quaternion& b);
 
-// R = (w^2 - |u|^2) I + 2 u u^T + 2 w [u]x, written per entry as
-// 1 - 2(y^2 + z^2) etc., which is exact at the identity.
+// R = ((w^2 - |u|^2) I + 2 u u^T + 2 w [u]x) / |q|^2, written per entry as
+// ((w^2 + x^2) - (y^2 + z^2)) / |q|^2 etc.: exact at the identity and at the
+// half turns about the axes, and R(q / |q|) for a q that is unit only to
+// the last ulp.
 Matrix3 matrix_from_quaternion(const Quaternion& q);
 
 // Shepperd's method: take the largest of (trace, R00, R11, R22) as the pivot,
