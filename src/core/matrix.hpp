@@ -20,8 +20,11 @@ MatrixCheck check_rotation(const Matrix3& M);
 Status quaternion_from_rotation_matrix(const Matrix3& M, double tolerance, Quaternion& q);
 
 // The rotation R maximising trace(R^T M), i.e. minimising ||R - M||_F
-// (orthogonal Procrustes): M = U S V^T, R = U diag(1, 1, det(U V^T)) V^T.
-// Accepts any finite M with det M > 0; reflections are rejected, never fixed.
+// (orthogonal Procrustes): M = U S V^T, R = U diag(1, 1, det(U V^T)) V^T,
+// which for det M > 0 is the polar factor U V^T. Computed by Newton's polar
+// iteration (to ~2 eps), with a Jacobi SVD fallback for numerically
+// singular M. Accepts any finite M with det M > 0; reflections are
+// rejected, never fixed.
 // distance, when given, receives ||R - M||_F.
 Status nearest_rotation(const Matrix3& M, Matrix3& R, double* distance = nullptr);
 
