@@ -81,16 +81,30 @@ EulerAngles euler_from_quaternion(const EulerSequence& seq, const Quaternion& q)
   angle[1] = 2.0 * std::atan2(cd, ab);  // in [0, pi]
   out.gimbal_lock = std::abs(angle[1]) <= gimbal_lock_band || std::abs(angle[1] - pi) <= gimbal_lock_band;
 
-  const double half_sum = std::atan2(b, a), half_diff = std::atan2(d, c);
   if (cd == 0.0) {  // middle angle exactly 0: only first + third is defined
     angle[2] = 0.0;
-    angle[0] = 2.0 * half_sum;
+    angle[0] = 2.0 * std::atan2(b, a);
   } else if (ab == 0.0) {  // middle angle exactly pi: only first - third is defined
     angle[2] = 0.0;
-    angle[0] = 2.0 * half_diff * (extrinsic ? -1.0 : 1.0);
+    angle[0] = 2.0 * std::atan2(d, c) * (extrinsic ? -1.0 : 1.0);
   } else {
-    angle[first] = half_sum - half_diff;
-    angle[third] = half_sum + half_diff;
+    // The outer angles are atan2(b, a) -+ atan2(d, c); each is taken as one
+    // atan2 of the product (a + ib)(c -+ id), already in [-pi, pi]: adding
+    // two atan2 results and wrapping by 2 pi rounds values up to 2 pi three
+    // times (up to 7 eps of rotation error in the accuracy report).
+    // Each pair may be scaled freely; a tiny one (middle angle within 1e-150
+    // of singular, subnormal components) is brought up by an exact power of
+    // two so that the products do not underflow to zero.
+    if (cd < 0x1p-500) {
+      c *= 0x1p+600;
+      d *= 0x1p+600;
+    }
+    if (ab < 0x1p-500) {
+      a *= 0x1p+600;
+      b *= 0x1p+600;
+    }
+    angle[first] = std::atan2(b * c - a * d, a * c + b * d);
+    angle[third] = std::atan2(b * c + a * d, a * c - b * d);
   }
   if (!symmetric) {
     angle[third] *= sign;
