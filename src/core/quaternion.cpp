@@ -5,23 +5,33 @@
 
 namespace rotcalc {
 
+namespace {
+// A power of two that brings m into [2^-100, 2^424]: scaling by it is exact.
+// Only magnitudes whose squares could overflow or underflow are scaled;
+// dividing by m itself would round every component (the accuracy report's
+// log near pi lost 1.5 eps to that).
+double safe_scale(double m) { return m > 0x1p+500 ? 0x1p-600 : m < 0x1p-500 ? 0x1p+600 : 1.0; }
+}  // namespace
+
 double stable_norm(double a, double b, double c) {
   const double m = std::max({std::abs(a), std::abs(b), std::abs(c)});
   if (m == 0.0 || !std::isfinite(m)) return m;
-  a /= m;
-  b /= m;
-  c /= m;
-  return m * std::sqrt(a * a + b * b + c * c);
+  const double k = safe_scale(m);
+  a *= k;
+  b *= k;
+  c *= k;
+  return std::sqrt(a * a + b * b + c * c) / k;
 }
 
 double stable_norm(double a, double b, double c, double d) {
   const double m = std::max({std::abs(a), std::abs(b), std::abs(c), std::abs(d)});
   if (m == 0.0 || !std::isfinite(m)) return m;
-  a /= m;
-  b /= m;
-  c /= m;
-  d /= m;
-  return m * std::sqrt(a * a + b * b + c * c + d * d);
+  const double k = safe_scale(m);
+  a *= k;
+  b *= k;
+  c *= k;
+  d *= k;
+  return std::sqrt(a * a + b * b + c * c + d * d) / k;
 }
 
 Status normalize(const Quaternion& q, Quaternion& out) {
@@ -29,10 +39,9 @@ Status normalize(const Quaternion& q, Quaternion& out) {
     return Status::non_finite;
   const double m = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
   if (m == 0.0) return Status::zero_norm;
-  // Scale by a power of two, which is exact, and only where the squares
-  // would overflow or underflow: dividing by m itself rounds every
+  // Exact scaling, only where needed: dividing by m itself rounds every
   // component once more, up to an ulp of rotation error (accuracy report).
-  const double k = m > 0x1p+500 ? 0x1p-600 : m < 0x1p-500 ? 0x1p+600 : 1.0;
+  const double k = safe_scale(m);
   const Quaternion s{q.w * k, q.x * k, q.y * k, q.z * k};
   // One rounding per component; the error of n only scales all four alike.
   const double n = std::sqrt(s.w * s.w + s.x * s.x + s.y * s.y + s.z * s.z);
