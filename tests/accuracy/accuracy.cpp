@@ -9,7 +9,7 @@
 // the input's representation, so an error includes the input's own rounding
 // (<= 1/2 ulp per number), which no double routine can avoid.
 //
-//   rotcalc_accuracy [--samples N] [--euler-samples N] [--wasm DRIVER.mjs] [--seed S]
+//   rotcalc_accuracy [--samples N] [--euler-samples N] [--wasm DRIVER.mjs] [--seed S] [--threads T]
 // Exit status: 0 when rotcalc (native and WASM) meets every target of the
 // issue, 1 when one is missed, 2 on a harness error.
 #include <signal.h>
@@ -24,10 +24,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <atomic>
+#include <functional>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/batch.hpp"
@@ -221,6 +225,7 @@ class Wasm {
 
   std::vector<double> run(Route route, const Sequence* seq, const std::vector<double>& in,
                           std::size_t n) {
+    const std::lock_guard<std::mutex> lock(mutex_);  // one request at a time on the pipe
     const std::int32_t header[6] = {route,
                                     seq ? seq->axes[0] : 0,
                                     seq ? seq->axes[1] : 0,
@@ -275,6 +280,7 @@ class Wasm {
   }
   pid_t pid_ = -1;
   int out_ = -1, in_ = -1;
+  std::mutex mutex_;
 };
 
 // ---------------------------------------------------------- Eigen 3.4 --
@@ -419,6 +425,12 @@ class Report {
     return rows_.back();
   }
   const std::vector<Row>& rows() const { return rows_; }
+  void merge(const Report& other) {
+    for (const Row& r : other.rows_) {
+      Row& mine = row(r.conversion, r.measure, r.family, r.target);
+      for (int k = 0; k < impls; ++k) mine.stat[k].merge(r.stat[k]);
+    }
+  }
 
  private:
   std::vector<Row> rows_;
@@ -702,13 +714,14 @@ struct EulerTotals {  // per convention, worst over native and WASM
   double worst[3][3] = {};  // family E1..E3 x {rotation, middle, outer}
 };
 
-void evaluate_E(Report& report, Wasm* wasm, int which, std::size_t n, Rng& rng,
-                std::map<std::string, EulerTotals>& per_sequence) {
+void evaluate_E(Report& report, Wasm* wasm, int which, const Sequence& s, std::size_t n, Rng& rng,
+                EulerTotals& totals) {
   const std::string fam = "E" + std::to_string(which);
-  for (const Sequence& s : all_sequences()) {
+  {
     const bool proper = s.axes[0] == s.axes[2];
     std::vector<double> angles, qin, Rin;
     std::vector<Quat> qref;
+    std::vector<std::array<Half, 3>> halves;  // of the input angles, to evaluate outputs fast
     angles.reserve(3 * n);
     for (std::size_t i = 0; i < n; ++i) {
       double b = 0;
@@ -721,7 +734,9 @@ void evaluate_E(Report& report, Wasm* wasm, int which, std::size_t n, Rng& rng,
         b = to_d(side ? sing - d : sing + d);
       }
       const double a[3] = {rng.uniform(-M_PI, M_PI), b, rng.uniform(-M_PI, M_PI)};
-      const Quat q = from_euler(s.axes, s.intrinsic, a);
+      const std::array<Half, 3> h = {half(a[0]), half(a[1]), half(a[2])};
+      const Quat q = from_euler(s.axes, s.intrinsic, h.data());
+      halves.push_back(h);
       const Mat R = matrix(q);
       angles.insert(angles.end(), a, a + 3);
       for (quad x : {q.w, q.x, q.y, q.z}) qin.push_back(to_d(x));
@@ -729,7 +744,6 @@ void evaluate_E(Report& report, Wasm* wasm, int which, std::size_t n, Rng& rng,
       qref.push_back(q);
     }
     Runner runner{wasm, {}};
-    EulerTotals& totals = per_sequence[s.name];
     auto add = [&](const char* conv, const char* measure, std::optional<double> target, int impl,
                    double value) {
       report.row(conv, measure, fam, target).stat[impl].add(value);
@@ -753,7 +767,11 @@ void evaluate_E(Report& report, Wasm* wasm, int which, std::size_t n, Rng& rng,
         for (std::size_t i = 0; i < n; ++i) {
           const double* o = runner.out(impl, route, i);
           if (!o) continue;
-          const Quat back = from_euler(s.axes, s.intrinsic, o);
+          const double* in = angles.data() + 3 * i;
+          const std::array<Half, 3>& h = halves[i];
+          const Half hb[3] = {half_near(h[0], in[0], o[0]), half_near(h[1], in[1], o[1]),
+                              half_near(h[2], in[2], o[2])};
+          const Quat back = from_euler(s.axes, s.intrinsic, hb);
           add(conv, "rotation", 8.0, impl, rotation_error(qref[i], back) / eps);
           if (impl == impl_eigen) continue;  // Eigen's ranges differ: angles not comparable
           const double* a = angles.data() + 3 * i;
@@ -834,6 +852,11 @@ bool check_reference(Rng& rng) {
       const Mat x = matrix(from_euler(s.axes, s.intrinsic, a)), y = euler_matrix(s.axes, s.intrinsic, a);
       for (int k = 0; k < 9; ++k) worst = std::max(worst, qabs(x[k] - y[k]));
     }
+  for (int i = 0; i < 2000; ++i) {  // the fast path of the Euler evaluation
+    const double a = rng.uniform(-4, 4), b = a + std::ldexp(rng.uniform(-1, 1), -(i % 60));
+    const Half near = half_near(half(a), a, b), direct = half(b);
+    worst = std::max({worst, qabs(near.s - direct.s), qabs(near.c - direct.c)});
+  }
   if (worst > quad(1e-31)) {
     std::fprintf(stderr, "accuracy: the quad reference disagrees with the textbook by %g\n", to_d(worst));
     return false;
@@ -858,8 +881,25 @@ bool print(const Report& report, bool with_wasm) {
               "fam", "n", "target", "rotcalc native", "rotcalc WASM", "Eigen 3.4", "chapter (literal)", "");
   std::printf("%-32s %-34s %-3s %8s %6s |%8s %8s |%8s %8s |%8s %8s |%8s %8s |\n", "", "", "", "", "",
               "worst", "median", "worst", "median", "worst", "median", "worst", "median");
-  std::string last;
+  // Rows by conversion, then measure (each in order of first appearance),
+  // then family.
+  std::vector<const Row*> order;
+  std::map<std::string, std::size_t> first;
   for (const Row& r : report.rows()) {
+    first.emplace(r.conversion, first.size());
+    first.emplace(r.conversion + "|" + r.measure, first.size());
+    order.push_back(&r);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](const Row* x, const Row* y) {
+    const std::size_t cx = first[x->conversion], cy = first[y->conversion];
+    if (cx != cy) return cx < cy;
+    const std::size_t mx = first[x->conversion + "|" + x->measure], my = first[y->conversion + "|" + y->measure];
+    if (mx != my) return mx < my;
+    return x->family < y->family;
+  });
+  std::string last;
+  for (const Row* row : order) {
+    const Row& r = *row;
     if (r.conversion != last && !last.empty()) std::printf("\n");
     last = r.conversion;
     std::printf("%-32s %-34s %-3s %8llu %6s |", r.conversion.c_str(), r.measure.c_str(),
@@ -867,8 +907,14 @@ bool print(const Report& report, bool with_wasm) {
                 r.target ? fmt(*r.target).c_str() : "-");
     for (int impl = 0; impl < impls; ++impl) {
       const Stat& s = r.stat[impl];
+      std::string worst = fmt(s.worst());
+      if (s.nans() > 0) {  // the share of NaN results, e.g. "NaN:12%"
+        char b[16];
+        std::snprintf(b, sizeof b, "NaN:%.0f%%", std::max(1.0, std::floor(100.0 * s.nans() / s.count())));
+        worst = b;
+      }
       if (s.count() == 0) std::printf("%8s %8s |", "-", "");
-      else std::printf("%8s %8s |", fmt(s.worst()).c_str(), fmt(s.median()).c_str());
+      else std::printf("%8s %8s |", worst.c_str(), fmt(s.median()).c_str());
     }
     std::string verdict;
     if (r.target) {
@@ -906,6 +952,7 @@ void print_sequences(const std::map<std::string, EulerTotals>& per_sequence) {
 int run_report(int argc, char** argv) {
   std::size_t samples = 100000, euler_samples = 0;
   std::uint64_t seed = 20240604;
+  unsigned threads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
   std::string driver;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -920,8 +967,9 @@ int run_report(int argc, char** argv) {
     else if (a == "--euler-samples") euler_samples = std::stoul(value());
     else if (a == "--wasm") driver = value();
     else if (a == "--seed") seed = std::stoull(value());
+    else if (a == "--threads") threads = static_cast<unsigned>(std::stoul(value()));
     else {
-      std::fprintf(stderr, "usage: %s [--samples N] [--euler-samples N] [--wasm DRIVER.mjs] [--seed S]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--samples N] [--euler-samples N] [--wasm DRIVER.mjs] [--seed S] [--threads T]\n", argv[0]);
       return 2;
     }
   }
@@ -937,17 +985,41 @@ int run_report(int argc, char** argv) {
   }
   Wasm* wasm = driver.empty() ? nullptr : &process;
 
-  Report report;
+  // Independent tasks (a D family, an Euler family in one convention, M1),
+  // each with its own generator and partial report, run on a few threads
+  // and merged in task order: the report does not depend on the scheduling.
+  const std::vector<Sequence> sequences = all_sequences();
+  std::vector<std::function<void(Report&, Rng&)>> tasks;
   std::size_t d5 = 0;
-  for (int f = 1; f <= 5; ++f) {
-    const std::vector<RotationRef> refs = family_D(f, samples, rng);
-    if (f == 5) d5 = refs.size();
-    evaluate_D(report, wasm, "D" + std::to_string(f), refs);
-  }
+  for (int f = 1; f <= 5; ++f)
+    tasks.push_back([&, f](Report& r, Rng& g) {
+      const std::vector<RotationRef> refs = family_D(f, samples, g);
+      if (f == 5) d5 = refs.size();
+      evaluate_D(r, wasm, "D" + std::to_string(f), refs);
+    });
   std::map<std::string, EulerTotals> per_sequence;
-  for (int f = 1; f <= 3; ++f) evaluate_E(report, wasm, f, euler_samples, rng, per_sequence);
-  evaluate_M(report, wasm, samples, rng);
+  for (const Sequence& s : sequences) per_sequence[s.name];  // no insertion while threads run
+  for (int f = 1; f <= 3; ++f)
+    for (const Sequence& s : sequences)
+      tasks.push_back([&, f](Report& r, Rng& g) {
+        evaluate_E(r, wasm, f, s, euler_samples, g, per_sequence.at(s.name));
+      });
+  tasks.push_back([&](Report& r, Rng& g) { evaluate_M(r, wasm, samples, g); });
+
+  std::vector<Report> partial(tasks.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t t; (t = next++) < tasks.size();) {
+      Rng g(seed + 7919 * (t + 1));
+      tasks[t](partial[t], g);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned k = 0; k < threads; ++k) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
   process.stop();
+  Report report;
+  for (const Report& p : partial) report.merge(p);
 
   std::printf("rotcalc accuracy report: errors in units of eps = 2^-52 = 2.22e-16, worst and median per family\n");
   std::printf("reference: __float128 (libquadmath) from the textbook definitions (tests/accuracy/reference.hpp)\n");
@@ -956,6 +1028,7 @@ int run_report(int argc, char** argv) {
   std::printf("families: D1 theta~U(0,pi); D2 theta=10^U(-16,-8); D3 pi-theta=10^U(-16,-8); D4 theta=fl(pi);\n"
               "  D5 exact cases; E1 generic triples; E2 middle angle 10^U(-16,-6) from singular; E3 singular\n"
               "  (0, fl(pi), +-fl(pi/2)); M1 rotation + N(0,s^2) noise, s=10^U(-12,-2). Axes uniform on the sphere.\n");
+  std::printf("columns: worst and median; NaN:p%% = NaN in p%% of the samples (median of the rest); - = no such routine\n");
   std::printf("WASM: %s\n\n", wasm ? "dist/rotcalc_wasm.mjs through its batch bindings (tests/accuracy/wasm.mjs)"
                                    : "not run (--wasm not given)");
   const bool all_ok = print(report, wasm != nullptr);

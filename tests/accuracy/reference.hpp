@@ -87,13 +87,41 @@ inline Quat elementary_quat(int axis, quad a) {
   return q;
 }
 
+// sin and cos of half an angle.
+struct Half {
+  quad s = 0, c = 1;
+};
+inline Half half(double angle) {
+  Half h;
+  sincosq(quad(angle) / 2, &h.s, &h.c);
+  return h;
+}
+// Half(to) from Half(from) when to - from is small (an output angle a few
+// ulps from its input): the angle-addition formula with the Taylor series
+// of the small half difference d, whose first omitted terms are below
+// d^9 / 9! < 3e-33 for |d| < 1e-3. Otherwise sincosq directly.
+inline Half half_near(const Half& base, double from, double to) {
+  const quad d = (quad(to) - quad(from)) / 2;
+  if (!(qabs(d) < quad(1e-3))) return half(to);
+  const quad d2 = d * d;
+  const quad sd = d * (1 - d2 / 6 * (1 - d2 / 20 * (1 - d2 / 42)));
+  const quad cd = 1 - d2 / 2 * (1 - d2 / 12 * (1 - d2 / 30 * (1 - d2 / 56)));
+  return {base.s * cd + base.c * sd, base.c * cd - base.s * sd};
+}
+
 // Euler angles (a, b, c) about axes[0..2]: intrinsic R = A B C, extrinsic
 // R = C B A (the convention rotcalc documents in euler.hpp).
+inline Quat from_euler(const int axes[3], bool intrinsic, const Half h[3]) {
+  Quat q[3];
+  for (int k = 0; k < 3; ++k) {
+    q[k] = {h[k].c, 0, 0, 0};
+    (axes[k] == 0 ? q[k].x : axes[k] == 1 ? q[k].y : q[k].z) = h[k].s;
+  }
+  return intrinsic ? multiply(multiply(q[0], q[1]), q[2]) : multiply(multiply(q[2], q[1]), q[0]);
+}
 inline Quat from_euler(const int axes[3], bool intrinsic, const double angles[3]) {
-  const Quat a = elementary_quat(axes[0], angles[0]);
-  const Quat b = elementary_quat(axes[1], angles[1]);
-  const Quat c = elementary_quat(axes[2], angles[2]);
-  return intrinsic ? multiply(multiply(a, b), c) : multiply(multiply(c, b), a);
+  const Half h[3] = {half(angles[0]), half(angles[1]), half(angles[2])};
+  return from_euler(axes, intrinsic, h);
 }
 inline Mat euler_matrix(const int axes[3], bool intrinsic, const double angles[3]) {
   const Mat a = elementary_matrix(axes[0], angles[0]);
