@@ -34,7 +34,8 @@ constexpr double gimbal_lock_band = 1e-7;
 // Bernardes & Viollet (2022), "Quaternion to Euler angles conversion: a
 // direct, general and computationally efficient method": permute q into
 // (a, b, c, d) so the middle angle is 2 atan2(|(c, d)|, |(a, b)|) and the
-// outer ones are the half sum and half difference atan2(b, a) +- atan2(d, c).
+// outer ones are the half sum and half difference atan2(b, a) +- atan2(d, c),
+// each evaluated as a single atan2 of (a + ib)(c -+ id).
 // Every angle comes from atan2, none from acos/asin, so the triple
 // reproduces the rotation to a few ulps at and near gimbal lock.
 // Ranges (SciPy's): first and third in [-pi, pi]; middle in [-pi/2, pi/2]

@@ -5,8 +5,9 @@
 
 namespace rotcalc {
 
-// Euclidean length of (a, b, c[, d]) without overflow or underflow:
-// scale by the largest magnitude first (needed for axes like 1e-200 * v).
+// Euclidean length of (a, b, c[, d]) without overflow or underflow: out of
+// [2^-500, 2^500] the components are scaled by an exact power of two first
+// (needed for axes like 1e-200 * v); in range it is one sqrt of the sum.
 double stable_norm(double a, double b, double c);
 double stable_norm(double a, double b, double c, double d);
 

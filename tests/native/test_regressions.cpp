@@ -192,6 +192,21 @@ TEST(Regression, TinyAnglesThroughTheMatrixKeepRelativePrecision) {
   }
 }
 
+TEST(Regression, StableNormAtTheEndsOfTheRange) {
+  // Scaled by powers of two only out of [2^-500, 2^500]: no overflow, no
+  // underflow, and within an ulp or two everywhere.
+  const double r3 = std::sqrt(3.0);
+  for (double m : {1.0, 1e-5, 1e150, 1e300, 1e-150, 1e-300}) {
+    EXPECT_NEAR(stable_norm(m, m, m), r3 * m, 2 * eps * r3 * m) << m;
+    EXPECT_NEAR(stable_norm(m, -m, m, -m), 2 * m, 2 * eps * 2 * m) << m;
+  }
+  // Subnormal components: 3-4-5 exactly (the squares alone would underflow to 0).
+  EXPECT_EQ(stable_norm(std::ldexp(3.0, -1070), 0.0, std::ldexp(4.0, -1070)), std::ldexp(5.0, -1070));
+  EXPECT_EQ(stable_norm(0.0, 0.0, 0.0), 0.0);
+  EXPECT_NEAR(stable_norm(1e308, 1e308, 0.0), 1e308 * std::sqrt(2.0), 4 * eps * 1e308);  // squares overflow
+  EXPECT_TRUE(std::isinf(stable_norm(INFINITY, 0.0, 1.0)));
+}
+
 TEST(Regression, EulerWithSubnormalMiddleAngle) {
   // fast-check's counterexample (xzx, [0, 1.5e-323, 1.78e-15]): the middle
   // angle's components are subnormal, and products with them underflow.
