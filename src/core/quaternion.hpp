@@ -5,8 +5,9 @@
 
 namespace rotcalc {
 
-// Euclidean length of (a, b, c[, d]) without overflow or underflow:
-// scale by the largest magnitude first (needed for axes like 1e-200 * v).
+// Euclidean length of (a, b, c[, d]) without overflow or underflow: out of
+// [2^-500, 2^500] the components are scaled by an exact power of two first
+// (needed for axes like 1e-200 * v); in range it is one sqrt of the sum.
 double stable_norm(double a, double b, double c);
 double stable_norm(double a, double b, double c, double d);
 
@@ -30,8 +31,10 @@ Vector3 rotate(const Quaternion& q, const Vector3& v);
 // where acos(|a . b|) would return 0.
 double angle_between(const Quaternion& a, const Quaternion& b);
 
-// R = (w^2 - |u|^2) I + 2 u u^T + 2 w [u]x, written per entry as
-// 1 - 2(y^2 + z^2) etc., which is exact at the identity.
+// R = ((w^2 - |u|^2) I + 2 u u^T + 2 w [u]x) / |q|^2, written per entry as
+// ((w^2 + x^2) - (y^2 + z^2)) / |q|^2 etc.: exact at the identity and at the
+// half turns about the axes, and R(q / |q|) for a q that is unit only to
+// the last ulp.
 Matrix3 matrix_from_quaternion(const Quaternion& q);
 
 // Shepperd's method: take the largest of (trace, R00, R11, R22) as the pivot,
