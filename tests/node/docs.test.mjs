@@ -2,7 +2,7 @@
 // ```js block of README.md and docs/API.md runs as a program that imports
 // 'rotcalc' (this repository, linked into a temporary node_modules), and
 // every ```console block's `$ rotcalc ...` commands run in a shell whose
-// output must be the text shown under them.
+// output must be the text shown under them (numbers to 12 digits).
 //
 // In a js block:
 //   EXPRESSION; // → VALUE        checks that EXPRESSION equals VALUE (a JS
@@ -129,6 +129,22 @@ function sandbox() {
   return dir;
 }
 
+/**
+ * Printed output against the documentation's: the same text, and numbers
+ * within 1e-12 (absolute, or relative above 1), so that full-precision output
+ * survives a last-ulp change in the core while any shown digit that differs
+ * at the 12th place still fails.
+ */
+function sameOutput(printed, shown) {
+  const tidy = (text) => text.split('\n').map((l) => l.trimEnd()).join('\n').replace(/\n+$/, '');
+  const NUMBER = /-?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?/gi;
+  const [a, b] = [tidy(printed), tidy(shown)];
+  if (a.replace(NUMBER, '#') !== b.replace(NUMBER, '#')) return false;
+  const x = a.match(NUMBER) ?? [];
+  const y = b.match(NUMBER) ?? [];
+  return x.every((v, i) => Math.abs(Number(v) - Number(y[i])) <= 1e-12 * Math.max(1, Math.abs(Number(y[i]))));
+}
+
 const all = DOCS.flatMap(blocks);
 
 test('the documentation has examples to run', () => {
@@ -180,8 +196,7 @@ test('every `$ rotcalc` command in a ```console block prints what the documentat
       }
       await Promise.all(steps.map(async ({ command, expected }) => {
         const r = await run('bash', ['-c', `{ ${command}\n} 2>&1`], { cwd: dir, env: { ...process.env, PATH: `${join(dir, 'bin')}:${process.env.PATH}` } });
-        const tidy = (s) => s.split('\n').map((l) => l.trimEnd()).join('\n').replace(/\n+$/, '');
-        if (tidy(r.stdout) !== tidy(expected.join('\n'))) {
+        if (!sameOutput(r.stdout, expected.join('\n'))) {
           failures.push(`${block.file}:${block.line}: $ ${command}\n--- shown\n${expected.join('\n')}\n--- printed\n${r.stdout}`);
         }
       }));
