@@ -51,13 +51,14 @@ TEST(Random, ReproducibleAndIndependentOfHowABatchIsSplit) {
 }
 
 TEST(Random, CrossBuildFixture) {
-  // The node suite asserts the same numbers from the WASM build
-  // (tests/node/operations.test.mjs): identical results native and WASM.
+  // The node suite asserts the same bits from the WASM build
+  // (tests/node/random.test.mjs): identical results native and WASM. The
+  // bits follow normalize(); when its rounding changes, update both lists.
   double q[8];
   random_quaternions(2024, 0, 2, q);
-  const double expected[8] = {0x1.1837cec985982p-1,  -0x1.05403de70cc2cp-1, -0x1.0ee57d19a8ap-2,
-                              -0x1.377c71b25ff4cp-1, 0x1.b42cd9190f0dp-2,   0x1.88fb9c5902796p-1,
-                              -0x1.2be6916bb02f1p-3, -0x1.d303047a05459p-2};
+  const double expected[8] = {0x1.1837cec985983p-1,  -0x1.05403de70cc2dp-1, -0x1.0ee57d19a8a01p-2,
+                              -0x1.377c71b25ff4dp-1, 0x1.b42cd9190f0dp-2,   0x1.88fb9c5902796p-1,
+                              -0x1.2be6916bb02f1p-3, -0x1.d303047a0545ap-2};
   for (int k = 0; k < 8; ++k) EXPECT_EQ(q[k], expected[k]) << k;
 }
 

@@ -26,8 +26,8 @@ test('one Rotation without a count, an array with one; the same seed gives the s
 test('cross-build fixture: the native suite asserts the same bits (tests/native/test_random.cpp)', () => {
   const q = Rotation.random(2, 2024).flatMap((r) => r.toQuaternion());
   const expected = [
-    '0x1.1837cec985982p-1', '-0x1.05403de70cc2cp-1', '-0x1.0ee57d19a8ap-2', '-0x1.377c71b25ff4cp-1',
-    '0x1.b42cd9190f0dp-2', '0x1.88fb9c5902796p-1', '-0x1.2be6916bb02f1p-3', '-0x1.d303047a05459p-2',
+    '0x1.1837cec985983p-1', '-0x1.05403de70cc2dp-1', '-0x1.0ee57d19a8a01p-2', '-0x1.377c71b25ff4dp-1',
+    '0x1.b42cd9190f0dp-2', '0x1.88fb9c5902796p-1', '-0x1.2be6916bb02f1p-3', '-0x1.d303047a0545ap-2',
   ].map(hexFloat);
   assert.deepEqual(q, expected);
 });
@@ -57,7 +57,7 @@ test('Haar: the mean matrix is near zero and angles follow (1 - cos t)/pi', () =
   assert.ok(Math.abs(z) < 5 * Math.sqrt(1 / (3 * N)), `axis z mean ${z}`);
 });
 
-/** Parse C's %a notation, e.g. -0x1.05403de70cc2cp-1. */
+/** Parse C's %a notation, e.g. -0x1.05403de70cc2dp-1. */
 function hexFloat(text) {
   const m = /^(-?)0x1\.([0-9a-f]+)p(-?\d+)$/.exec(text);
   const mantissa = 1 + parseInt(m[2], 16) / 16 ** m[2].length;
