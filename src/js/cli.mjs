@@ -70,9 +70,9 @@ examples:
   rotcalc angle-axis 90deg 0 0 1 --to pairs
   rotcalc auto '{"x": 0, "y": 0, "z": 0.3826834, "w": 0.9238795}' --to euler:ZYX -d
 
-Text output rounds to --precision digits and prints round-off below 1e-15 of the
-largest entry of a group (such as 2.2e-16 in a matrix of ones) as 0; csv and json
-keep every digit. Exit status: 0 success, 1 bad input, 2 usage error.`;
+Text output rounds to --precision digits and prints round-off (up to 4 ulps of the
+largest entry of a group, about 9e-16 of it, such as 2.2e-16 in a matrix of ones)
+as 0; csv and json keep every digit. Exit status: 0 success, 1 bad input, 2 usage error.`;
 
 class UsageError extends Error {}
 class InputError extends Error {}
