@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "core/batch.hpp"
+#include "core/batch_interpolation.hpp"
 
 namespace {
 using Address = std::uintptr_t;
@@ -88,6 +89,23 @@ void angle_between(Address a, std::size_t as, Address b, std::size_t bs, std::si
                    double scale, Address o) {
   rotcalc::angle_between(in(a), as, in(b), bs, n, scale, out(o));
 }
+void magnitudes(Address q, std::size_t n, double scale, Address o) {
+  rotcalc::magnitudes(in(q), n, scale, out(o));
+}
+int check_finite(Address v, std::size_t n, std::size_t width) {
+  return report(rotcalc::check_finite(in(v), n, width));
+}
+int slerp_quaternions(Address a, std::size_t as, Address b, std::size_t bs, Address t,
+                      std::size_t ts, std::size_t n, Address q) {
+  return report(rotcalc::slerp_quaternions(in(a), as, in(b), bs, in(t), ts, n, out(q)));
+}
+// w = 0: all weights 1.
+int accumulate_outer_products(Address q, Address w, std::size_t n, Address sums) {
+  return report(rotcalc::accumulate_outer_products(in(q), w ? in(w) : nullptr, n, out(sums)));
+}
+int mean_from_outer_products(Address sums, Address q) {
+  return static_cast<int>(rotcalc::mean_from_outer_products(in(sums), out(q)));
+}
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(rotcalc) {
@@ -113,4 +131,9 @@ EMSCRIPTEN_BINDINGS(rotcalc) {
   function("inverse", &inverse);
   function("apply", &apply);
   function("angle_between", &angle_between);
+  function("magnitudes", &magnitudes);
+  function("check_finite", &check_finite);
+  function("slerp_quaternions", &slerp_quaternions);
+  function("accumulate_outer_products", &accumulate_outer_products);
+  function("mean_from_outer_products", &mean_from_outer_products);
 }

@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "core/angle_axis.hpp"
 #include "core/matrix.hpp"
@@ -195,6 +197,28 @@ void angle_between(const double* a, std::size_t a_stride, const double* b, std::
                    std::size_t n, double scale, double* out) {
   for (std::size_t i = 0; i < n; ++i)
     out[i] = angle_between(load(a + a_stride * i), load(b + b_stride * i)) / scale;
+}
+
+void magnitudes(const double* q, std::size_t n, double scale, double* out) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = angle_axis_from_quaternion(load(q + 4 * i)).angle / scale;
+}
+
+BatchResult check_finite(const double* v, std::size_t n, std::size_t width) {
+  const std::size_t count = n * width;
+  // One branch-free pass over the chunk (a double is NaN or infinite exactly
+  // when its 11 exponent bits are all set; integer ops, so no FP dependency
+  // chain); the position is looked up only on failure.
+  constexpr std::uint64_t exponent = 0x7ff0000000000000ull;
+  std::uint64_t bad = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    std::uint64_t bits;
+    std::memcpy(&bits, v + k, sizeof bits);
+    bad |= static_cast<std::uint64_t>((bits & exponent) == exponent);
+  }
+  if (!bad) return {};
+  for (std::size_t k = 0; k < count; ++k)
+    if (!std::isfinite(v[k])) return fail(Status::non_finite, k / width, static_cast<double>(k % width));
+  return {};
 }
 
 }  // namespace rotcalc

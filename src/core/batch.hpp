@@ -53,4 +53,14 @@ void apply(const double* q, std::size_t q_stride, const double* v, std::size_t v
 void angle_between(const double* a, std::size_t a_stride, const double* b, std::size_t b_stride,
                    std::size_t n, double scale, double* out);
 
+// The rotation angle of each, in [0, pi] divided by `scale`: the angle of
+// to_angle_axis, to the bit.
+void magnitudes(const double* q, std::size_t n, double scale, double* out);
+
+// The first element (of `width` doubles each) holding a NaN or an infinity:
+// Status::non_finite with its index and detail[0] = the offending double's
+// position within the element; Status::ok when all n are finite. For inputs
+// such as vectors that the kernels take as they are.
+BatchResult check_finite(const double* v, std::size_t n, std::size_t width);
+
 }  // namespace rotcalc
