@@ -6,6 +6,7 @@
 // src/bindings, and read back as plain numbers. No formula lives in JS.
 import createRotcalcModule from '../../dist/rotcalc_wasm.mjs';
 import { check, describe, parseSequence, readOptions } from './validate.mjs';
+import { RotationArray, connect } from './rotation_array.mjs';
 
 export const version = '0.1.0';
 
@@ -52,14 +53,14 @@ let loading = null;
 
 /**
  * Load the WASM module once; later calls return the same promise.
- * @returns {Promise<{ Rotation: typeof Rotation, version: string }>}
+ * @returns {Promise<{ Rotation: typeof Rotation, RotationArray: typeof RotationArray, version: string }>}
  */
 export function init() {
   if (!loading) {
     loading = createRotcalcModule().then(
       (module) => {
         core = new Core(module);
-        return Object.freeze({ Rotation, version });
+        return Object.freeze({ Rotation, RotationArray, version });
       },
       (error) => {
         loading = null; // let a later call try again
@@ -127,6 +128,25 @@ export class Rotation {
   #x;
   #y;
   #z;
+
+  // The package-internal ways in, for RotationArray (src/js/rotation_array.mjs):
+  // a Rotation from a canonical unit quaternion, and a Rotation's quaternion
+  // copied into an array. Not reachable from outside the package.
+  static {
+    connect({
+      core: () => core,
+      Status,
+      coreError,
+      Rotation,
+      fromCanonical: (w, x, y, z) => new Rotation(token, w, x, y, z),
+      quaternionOf: (r, array, offset) => {
+        array[offset] = r.#w;
+        array[offset + 1] = r.#x;
+        array[offset + 2] = r.#y;
+        array[offset + 3] = r.#z;
+      },
+    });
+  }
 
   /** @private Use the static constructors. */
   constructor(key, w, x, y, z) {
@@ -347,3 +367,5 @@ export class Rotation {
     return `Rotation(w=${this.#w}, x=${this.#x}, y=${this.#y}, z=${this.#z})`;
   }
 }
+
+export { RotationArray };
