@@ -1,6 +1,9 @@
 # One core, two builds.
 #   native (g++):       the core library, its GoogleTest suite (ctest), run under
 #                       AddressSanitizer and UBSan when ROTCALC_SANITIZE is on.
+#                       With ROTCALC_BENCH (scripts/bench: build/bench, Release,
+#                       no tests, no sanitizers) the core is compiled with
+#                       -O3 -march=native and bench/native_bench.cpp is built.
 #   Emscripten (emcmake): the same core plus src/bindings into dist/rotcalc_wasm.mjs,
 #                       a single-file ES module (the .wasm is embedded).
 cmake_minimum_required(VERSION 3.20)
@@ -15,6 +18,13 @@ endif()
 
 # Eigen is header-only. Under emcmake the toolchain confines find_package to
 # its sysroot, so point at Debian's headers directly there.
+option(ROTCALC_BENCH "Build the native benchmark harness with -O3 -march=native" OFF)
+if(ROTCALC_BENCH AND NOT EMSCRIPTEN)
+  # GCC 12 warns falsely inside its own AVX-512 intrinsics used by Eigen.
+  add_compile_options(-O3 -march=native -Wno-maybe-uninitialized)
+  add_link_options(-O3 -march=native)  # link-time optimisation compiles again
+endif()
+
 if(EMSCRIPTEN)
   add_library(eigen INTERFACE)
   target_include_directories(eigen SYSTEM INTERFACE /usr/include/eigen3)
@@ -22,6 +32,25 @@ if(EMSCRIPTEN)
 else()
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
   set(EIGEN_TARGET Eigen3::Eigen)
+endif()
+
+# Cross-file inlining in Release builds: the flat kernels of batch.cpp call
+# small per-element functions of other files (rotate, normalize, canonical);
+# as real calls, passing structs through memory, they measured 6x slower
+# (applying a quaternion: 12.5 vs 2.1 ns natively).
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND EMSCRIPTEN)
+  # Debian's Emscripten 3.1.6 ships no LTO builds of its system libraries
+  # (linking with -flto fails on its frozen cache), so compile our code to
+  # bitcode and let wasm-ld optimise it at link time against the plain ones.
+  add_compile_options(-flto)
+elseif(CMAKE_BUILD_TYPE STREQUAL "Release")
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT ROTCALC_LTO OUTPUT lto_error LANGUAGES CXX)
+  if(ROTCALC_LTO)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  else()
+    message(STATUS "rotcalc: no link-time optimisation: ${lto_error}")
+  endif()
 endif()
 
 add_library(rotcalc_core STATIC
@@ -79,5 +108,9 @@ else()
     endif()
     include(GoogleTest)
     gtest_discover_tests(rotcalc_native_tests)
+  endif()
+  if(ROTCALC_BENCH)
+    add_executable(rotcalc_bench_native bench/native_bench.cpp)
+    target_link_libraries(rotcalc_bench_native PRIVATE rotcalc_core)
   endif()
 endif()

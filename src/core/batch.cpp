@@ -28,6 +28,16 @@ void store3(const Vector3& v, double* p) {
   p[1] = v.y();
   p[2] = v.z();
 }
+// Output angles are computed in radians; other units (scale = pi/180 for
+// degrees) divide afterwards, in a pass of their own, so radians pay for no
+// divisions (x / 1 == x; a division per angle measured ~2 ns in WASM).
+// The first `count` of every `stride` doubles are angles.
+void to_units(double* out, std::size_t n, std::size_t stride, std::size_t count, double scale) {
+  if (scale == 1.0) return;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < count; ++k) out[stride * i + k] /= scale;
+}
+
 BatchResult fail(Status s, std::size_t i, double d0 = 0.0, double d1 = 0.0) {
   BatchResult r;
   r.status = s;
@@ -129,23 +139,25 @@ void to_matrices(const double* q, std::size_t n, double* out) {
 void to_angle_axis(const double* q, std::size_t n, double scale, double* out) {
   for (std::size_t i = 0; i < n; ++i) {
     const AngleAxis a = angle_axis_from_quaternion(load(q + 4 * i));
-    out[4 * i] = a.angle / scale;
+    out[4 * i] = a.angle;
     store3(a.axis, out + 4 * i + 1);
   }
+  to_units(out, n, 4, 1, scale);
 }
 
 void to_rotation_vectors(const double* q, std::size_t n, double scale, double* out) {
-  for (std::size_t i = 0; i < n; ++i)
-    store3(rotation_vector_from_quaternion(load(q + 4 * i)) / scale, out + 3 * i);
+  for (std::size_t i = 0; i < n; ++i) store3(rotation_vector_from_quaternion(load(q + 4 * i)), out + 3 * i);
+  to_units(out, n, 3, 3, scale);
 }
 
 void to_euler(const EulerSequence& seq, const double* q, std::size_t n, double scale, double* out,
               double* gimbal_lock) {
   for (std::size_t i = 0; i < n; ++i) {
     const EulerAngles e = euler_from_quaternion(seq, load(q + 4 * i));
-    store3(e.angles / scale, out + 3 * i);
+    store3(e.angles, out + 3 * i);
     if (gimbal_lock) gimbal_lock[i] = e.gimbal_lock ? 1.0 : 0.0;
   }
+  to_units(out, n, 3, 3, scale);
 }
 
 void to_angle_axis_pairs(const double* q, std::size_t n, double scale, double* out) {
@@ -200,7 +212,8 @@ void angle_between(const double* a, std::size_t a_stride, const double* b, std::
 }
 
 void magnitudes(const double* q, std::size_t n, double scale, double* out) {
-  for (std::size_t i = 0; i < n; ++i) out[i] = angle_axis_from_quaternion(load(q + 4 * i)).angle / scale;
+  for (std::size_t i = 0; i < n; ++i) out[i] = angle_axis_from_quaternion(load(q + 4 * i)).angle;
+  to_units(out, n, 1, 1, scale);
 }
 
 BatchResult check_finite(const double* v, std::size_t n, std::size_t width) {

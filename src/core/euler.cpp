@@ -77,7 +77,7 @@ EulerAngles euler_from_quaternion(const EulerSequence& seq, const Quaternion& q)
   const int first = extrinsic ? 0 : 2, third = extrinsic ? 2 : 0;
   EulerAngles out;
   Vector3& angle = out.angles;
-  const double cd = std::hypot(c, d), ab = std::hypot(a, b);
+  const double cd = stable_norm(c, d), ab = stable_norm(a, b);
   angle[1] = 2.0 * std::atan2(cd, ab);  // in [0, pi]
   out.gimbal_lock = std::abs(angle[1]) <= gimbal_lock_band || std::abs(angle[1] - pi) <= gimbal_lock_band;
 

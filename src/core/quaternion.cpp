@@ -5,79 +5,12 @@
 
 namespace rotcalc {
 
-double stable_norm(double a, double b, double c) {
-  const double m = std::max({std::abs(a), std::abs(b), std::abs(c)});
-  if (m == 0.0 || !std::isfinite(m)) return m;
-  a /= m;
-  b /= m;
-  c /= m;
-  return m * std::sqrt(a * a + b * b + c * c);
-}
-
-double stable_norm(double a, double b, double c, double d) {
-  const double m = std::max({std::abs(a), std::abs(b), std::abs(c), std::abs(d)});
-  if (m == 0.0 || !std::isfinite(m)) return m;
-  a /= m;
-  b /= m;
-  c /= m;
-  d /= m;
-  return m * std::sqrt(a * a + b * b + c * c + d * d);
-}
-
-Status normalize(const Quaternion& q, Quaternion& out) {
-  if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
-    return Status::non_finite;
-  const double m = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
-  if (m == 0.0) return Status::zero_norm;
-  // Two steps (scale, then divide by the norm of the scaled vector) keep
-  // subnormal and huge inputs exact enough to normalise.
-  const Quaternion s{q.w / m, q.x / m, q.y / m, q.z / m};
-  const double n = std::sqrt(s.w * s.w + s.x * s.x + s.y * s.y + s.z * s.z);
-  out = {s.w / n, s.x / n, s.y / n, s.z / n};
-  return Status::ok;
-}
-
-Quaternion canonical(const Quaternion& q) {
-  const bool flip =
-      q.w < 0.0 ||
-      (q.w == 0.0 && (q.x < 0.0 || (q.x == 0.0 && (q.y < 0.0 || (q.y == 0.0 && q.z < 0.0)))));
-  const double s = flip ? -1.0 : 1.0;
-  // Adding +0.0 turns -0.0 into +0.0 and leaves every other value unchanged.
-  return {s * q.w + 0.0, s * q.x + 0.0, s * q.y + 0.0, s * q.z + 0.0};
-}
-
-Quaternion multiply(const Quaternion& a, const Quaternion& b) {
-  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
-}
-
-Quaternion conjugate(const Quaternion& q) { return {q.w, -q.x, -q.y, -q.z}; }
-
-Vector3 rotate(const Quaternion& q, const Vector3& v) {
-  const Vector3 u(q.x, q.y, q.z);
-  const Vector3 t = 2.0 * u.cross(v);
-  return v + q.w * t + u.cross(t);
-}
-
 double angle_between(const Quaternion& a, const Quaternion& b) {
   const double dot = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
   const double s = dot < 0.0 ? -1.0 : 1.0;
   const double dw = a.w - s * b.w, dx = a.x - s * b.x, dy = a.y - s * b.y, dz = a.z - s * b.z;
   const double pw = a.w + s * b.w, px = a.x + s * b.x, py = a.y + s * b.y, pz = a.z + s * b.z;
   return 4.0 * std::atan2(stable_norm(dw, dx, dy, dz), stable_norm(pw, px, py, pz));
-}
-
-Matrix3 matrix_from_quaternion(const Quaternion& q) {
-  const double xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
-  const double xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
-  const double wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
-  Matrix3 R;
-  R << 1.0 - 2.0 * (yy + zz), 2.0 * (xy - wz), 2.0 * (xz + wy),  //
-      2.0 * (xy + wz), 1.0 - 2.0 * (xx + zz), 2.0 * (yz - wx),   //
-      2.0 * (xz - wy), 2.0 * (yz + wx), 1.0 - 2.0 * (xx + yy);
-  return R.array() + 0.0;  // -0.0 -> +0.0, so printed matrices show no "-0"
 }
 
 Quaternion quaternion_from_matrix(const Matrix3& R) {

@@ -1,28 +1,33 @@
 // Unit quaternions: the core's working representation of a rotation.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/types.hpp"
 
 namespace rotcalc {
 
-// Euclidean length of (a, b, c[, d]) without overflow or underflow:
-// scale by the largest magnitude first (needed for axes like 1e-200 * v).
-double stable_norm(double a, double b, double c);
-double stable_norm(double a, double b, double c, double d);
+// Euclidean length of (a, b[, c[, d]]) without overflow or underflow:
+// scale by the largest magnitude first (needed for axes like 1e-200 * v)
+// when the sum of squares would leave [2^-1000, 2^1000].
+inline double stable_norm(double a, double b);
+inline double stable_norm(double a, double b, double c);
+inline double stable_norm(double a, double b, double c, double d);
 
 // q / |q|. Status::zero_norm for q = 0, Status::non_finite for NaN or inf.
-Status normalize(const Quaternion& q, Quaternion& out);
+inline Status normalize(const Quaternion& q, Quaternion& out);
 
 // One of +-q (they name the same rotation): w > 0, or w == 0 and the first
 // non-zero of x, y, z positive. Negative zeros become +0.
-Quaternion canonical(const Quaternion& q);
+inline Quaternion canonical(const Quaternion& q);
 
 // Hamilton product: the rotation of b followed by the rotation of a.
-Quaternion multiply(const Quaternion& a, const Quaternion& b);
-Quaternion conjugate(const Quaternion& q);  // the inverse of a unit q
+inline Quaternion multiply(const Quaternion& a, const Quaternion& b);
+inline Quaternion conjugate(const Quaternion& q);  // the inverse of a unit q
 
 // R(q) * v without forming R: v + 2w (u x v) + 2 u x (u x v), u = (x, y, z).
-Vector3 rotate(const Quaternion& q, const Vector3& v);
+inline Vector3 rotate(const Quaternion& q, const Vector3& v);
 
 // Rotation angle of a^-1 b in [0, pi]. With the sign of b aligned to a, the
 // 4D angle alpha between them is 2 atan2(|a - b|, |a + b|) and the rotation
@@ -32,12 +37,106 @@ double angle_between(const Quaternion& a, const Quaternion& b);
 
 // R = (w^2 - |u|^2) I + 2 u u^T + 2 w [u]x, written per entry as
 // 1 - 2(y^2 + z^2) etc., which is exact at the identity.
-Matrix3 matrix_from_quaternion(const Quaternion& q);
+inline Matrix3 matrix_from_quaternion(const Quaternion& q);
 
 // Shepperd's method: take the largest of (trace, R00, R11, R22) as the pivot,
 // so the square root is of a number >= 1 and the divisions are well
 // conditioned everywhere, near theta = pi included; then normalise.
 // The result is canonical. R must be finite (checked by the caller).
 Quaternion quaternion_from_matrix(const Matrix3& R);
+
+// The small per-element functions are defined here, inline: the flat
+// kernels (core/batch.cpp) call them once per element, and as real calls
+// passing structs through memory they measured 6x slower (applying a
+// quaternion to a vector: 12.5 vs 2.1 ns natively).
+
+// A sum of squares in [2^-1000, 2^1000] is formed without overflow and
+// without losing anything that matters (a component too small to square is
+// below 2^-74 of the sum): then one square root. Outside that range (tiny,
+// huge, zero, inf, NaN) scale by the largest magnitude first.
+constexpr double squares_min = 0x1p-1000, squares_max = 0x1p+1000;
+
+inline double stable_norm(double a, double b) {
+  const double s = a * a + b * b;
+  if (s >= squares_min && s <= squares_max) return std::sqrt(s);
+  return std::hypot(a, b);
+}
+
+inline double stable_norm(double a, double b, double c) {
+  const double s = a * a + b * b + c * c;
+  if (s >= squares_min && s <= squares_max) return std::sqrt(s);
+  const double m = std::max({std::abs(a), std::abs(b), std::abs(c)});
+  if (m == 0.0 || !std::isfinite(m)) return m;
+  a /= m;
+  b /= m;
+  c /= m;
+  return m * std::sqrt(a * a + b * b + c * c);
+}
+
+inline double stable_norm(double a, double b, double c, double d) {
+  const double s = a * a + b * b + c * c + d * d;
+  if (s >= squares_min && s <= squares_max) return std::sqrt(s);
+  const double m = std::max({std::abs(a), std::abs(b), std::abs(c), std::abs(d)});
+  if (m == 0.0 || !std::isfinite(m)) return m;
+  a /= m;
+  b /= m;
+  c /= m;
+  d /= m;
+  return m * std::sqrt(a * a + b * b + c * c + d * d);
+}
+
+inline Status normalize(const Quaternion& q, Quaternion& out) {
+  const double s = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+  if (s >= squares_min && s <= squares_max) {  // finite, non-zero, no over/underflow
+    const double n = std::sqrt(s);
+    out = {q.w / n, q.x / n, q.y / n, q.z / n};
+    return Status::ok;
+  }
+  if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+    return Status::non_finite;
+  const double m = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+  if (m == 0.0) return Status::zero_norm;
+  // Two steps (scale, then divide by the norm of the scaled vector) keep
+  // subnormal and huge inputs exact enough to normalise.
+  const Quaternion u{q.w / m, q.x / m, q.y / m, q.z / m};
+  const double n = std::sqrt(u.w * u.w + u.x * u.x + u.y * u.y + u.z * u.z);
+  out = {u.w / n, u.x / n, u.y / n, u.z / n};
+  return Status::ok;
+}
+
+inline Quaternion canonical(const Quaternion& q) {
+  // The sign of w decides, without a branch (random rotations have either
+  // sign); only w == 0 looks further, at x, then y, then z.
+  double s = q.w < 0.0 ? -1.0 : 1.0;
+  if (q.w == 0.0) s = (q.x < 0.0 || (q.x == 0.0 && (q.y < 0.0 || (q.y == 0.0 && q.z < 0.0)))) ? -1.0 : 1.0;
+  // Adding +0.0 turns -0.0 into +0.0 and leaves every other value unchanged.
+  return {s * q.w + 0.0, s * q.x + 0.0, s * q.y + 0.0, s * q.z + 0.0};
+}
+
+inline Quaternion multiply(const Quaternion& a, const Quaternion& b) {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+
+inline Quaternion conjugate(const Quaternion& q) { return {q.w, -q.x, -q.y, -q.z}; }
+
+inline Vector3 rotate(const Quaternion& q, const Vector3& v) {
+  const Vector3 u(q.x, q.y, q.z);
+  const Vector3 t = 2.0 * u.cross(v);
+  return v + q.w * t + u.cross(t);
+}
+
+inline Matrix3 matrix_from_quaternion(const Quaternion& q) {
+  const double xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+  const double xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
+  const double wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+  Matrix3 R;
+  R << 1.0 - 2.0 * (yy + zz), 2.0 * (xy - wz), 2.0 * (xz + wy),  //
+      2.0 * (xy + wz), 1.0 - 2.0 * (xx + zz), 2.0 * (yz - wx),   //
+      2.0 * (xz - wy), 2.0 * (yz + wx), 1.0 - 2.0 * (xx + yy);
+  return R.array() + 0.0;  // -0.0 -> +0.0, so printed matrices show no "-0"
+}
 
 }  // namespace rotcalc

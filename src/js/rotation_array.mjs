@@ -28,6 +28,14 @@ export function connect(parts) {
   internal = parts;
 }
 
+/**
+ * @package For the benchmark and the tests (not exported by the package):
+ * the WASM memory's size in bytes, to show that batches do not grow it.
+ */
+export function wasmHeapBytes() {
+  return core('wasmHeapBytes').heap.buffer.byteLength;
+}
+
 const token = Symbol('rotcalc.RotationArray');
 
 // Scratch layout (doubles from the start of the buffer): [0, 16) holds the

@@ -1,0 +1,504 @@
+// The batch benchmark (run by ./scripts/bench): eight end-to-end tasks,
+// typed array in, typed array out, the same inputs for every contestant, in
+// one process and one sitting.
+//
+// Contestants: RotationArray (WASM); the single-value Rotation API in a
+// loop; three.js and gl-matrix loops written the fast way (objects reused,
+// no allocation per element); the same C++ kernels compiled natively
+// (build/bench/rotcalc_bench_native, reading the inputs this script writes).
+// Each prints ns per rotation: the median of REPS timed runs after WARM
+// warm-up runs, the contestants interleaved run by run, gc() (node
+// --expose-gc) before each run so one contestant's garbage is not collected
+// in another's time. Every output is checked against RotationArray's (as
+// rotation matrices, so sign and range conventions do not matter).
+//
+//   node --expose-gc bench/bench.mjs [--quick] [--sizes 1e5,1e6] [--native <binary>]
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { performance } from 'node:perf_hooks';
+import { Euler, Matrix4, Quaternion, Vector3, Vector4 } from 'three';
+import glMatrix from 'gl-matrix';
+import { init } from '../src/js/index.mjs';
+import { wasmHeapBytes } from '../src/js/rotation_array.mjs';
+
+const { quat, mat3, vec3 } = glMatrix;
+const root = fileURLToPath(new URL('..', import.meta.url));
+const args = process.argv.slice(2);
+const quick = args.includes('--quick');
+const nativeArg = args.indexOf('--native');
+const nativeBinary = nativeArg >= 0 ? args[nativeArg + 1] : `${root}build/bench/rotcalc_bench_native`;
+
+const sizesArg = args.indexOf('--sizes'); // e.g. --sizes 1e5,1e6
+const SIZES = sizesArg >= 0 ? args[sizesArg + 1].split(',').map(Number) : quick ? [1e4] : [1e5, 1e6];
+const REPS = quick ? 3 : 9;
+const WARM = quick ? 1 : 2;
+const HEAP_N = quick ? 1e5 : 1e7;
+const SINGLE_N = quick ? 1e4 : 1e5;
+const gc = globalThis.gc ?? (() => {});
+
+const { Rotation, RotationArray } = await init();
+const heapAtStart = wasmHeapBytes();
+
+// ---------------------------------------------------------------- inputs
+
+/** mulberry32: reproducible uniform numbers in [0, 1). */
+function random(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+/** N rotations (canonical unit quaternions), their matrices and rotation vectors, N vectors. */
+function inputs(n, seed) {
+  const next = random(seed);
+  const uniform = (count) => Float64Array.from({ length: count }, () => 2 * next() - 1);
+  const rs = RotationArray.fromQuaternions(uniform(4 * n));
+  const rs2 = RotationArray.fromQuaternions(uniform(4 * n));
+  return {
+    q: rs.toQuaternions(), // [w, x, y, z], unit, canonical
+    q2: rs2.toQuaternions(),
+    m: rs.toMatrices(), // row-major
+    e: rs.toRotationVectors(),
+    v: uniform(3 * n),
+  };
+}
+
+// ---------------------------------------------------------------- tasks
+// Each: the output's numbers per rotation, how to read an output as rotation
+// matrices for the check (or null: compare the numbers), and per contestant
+// a function (inputs, out) writing into out.
+
+const T = 0.3;
+const asMatrices = {
+  matrices: (out) => out,
+  quaternions: (out) => RotationArray.fromQuaternions(out).toMatrices(),
+  euler: (out) => RotationArray.fromEuler('ZYX', out).toMatrices(),
+  rotationVectors: (out) => RotationArray.fromRotationVectors(out).toMatrices(),
+  vectors: null,
+};
+
+// three.js and gl-matrix objects, reused across elements.
+const tq = new Quaternion(), tq2 = new Quaternion(), tm = new Matrix4(), te = new Euler(), tv = new Vector3(),
+  tv4 = new Vector4(), taxis = new Vector3();
+const gq = new Float64Array(4), gq2 = new Float64Array(4), gm = new Float64Array(9), gv = new Float64Array(3),
+  gaxis = new Float64Array(3);
+// Plain reused arrays for the single-value API.
+const p4 = [0, 0, 0, 0], p9 = [0, 0, 0, 0, 0, 0, 0, 0, 0], p3 = [0, 0, 0];
+
+/** A row-major 3x3 at m[o] into three.js's column-major Matrix4 (only the 3x3 block is read). */
+function loadThreeMatrix(m, o) {
+  const e = tm.elements;
+  e[0] = m[o]; e[4] = m[o + 1]; e[8] = m[o + 2];
+  e[1] = m[o + 3]; e[5] = m[o + 4]; e[9] = m[o + 5];
+  e[2] = m[o + 6]; e[6] = m[o + 7]; e[10] = m[o + 8];
+}
+function storeThreeMatrix(out, o) {
+  const e = tm.elements;
+  out[o] = e[0]; out[o + 1] = e[4]; out[o + 2] = e[8];
+  out[o + 3] = e[1]; out[o + 4] = e[5]; out[o + 5] = e[9];
+  out[o + 6] = e[2]; out[o + 7] = e[6]; out[o + 8] = e[10];
+}
+/** gl-matrix mat3 is column-major. */
+function loadGlMatrix(m, o) {
+  gm[0] = m[o]; gm[3] = m[o + 1]; gm[6] = m[o + 2];
+  gm[1] = m[o + 3]; gm[4] = m[o + 4]; gm[7] = m[o + 5];
+  gm[2] = m[o + 6]; gm[5] = m[o + 7]; gm[8] = m[o + 8];
+}
+function storeGlMatrix(out, o) {
+  out[o] = gm[0]; out[o + 1] = gm[3]; out[o + 2] = gm[6];
+  out[o + 3] = gm[1]; out[o + 4] = gm[4]; out[o + 5] = gm[7];
+  out[o + 6] = gm[2]; out[o + 7] = gm[5]; out[o + 8] = gm[8];
+}
+function storeNested(out, o, rows) {
+  const [a, b, c] = rows;
+  out[o] = a[0]; out[o + 1] = a[1]; out[o + 2] = a[2];
+  out[o + 3] = b[0]; out[o + 4] = b[1]; out[o + 5] = b[2];
+  out[o + 6] = c[0]; out[o + 7] = c[1]; out[o + 8] = c[2];
+}
+function fill(p, src, o) {
+  for (let k = 0; k < p.length; ++k) p[k] = src[o + k];
+  return p;
+}
+
+const TASKS = [
+  {
+    id: 'q2m', title: '1. quaternions -> matrices', width: 9, check: asMatrices.matrices,
+    RotationArray: ({ q }, out) => RotationArray.fromQuaternions(q).toMatrices(out),
+    Rotation: ({ q }, out) => {
+      for (let i = 0, n = q.length / 4; i < n; ++i) storeNested(out, 9 * i, Rotation.fromQuaternion(fill(p4, q, 4 * i)).toMatrix());
+    },
+    three: ({ q }, out) => {
+      for (let i = 0, n = q.length / 4; i < n; ++i) {
+        const o = 4 * i;
+        tq.set(q[o + 1], q[o + 2], q[o + 3], q[o]);
+        tm.makeRotationFromQuaternion(tq);
+        storeThreeMatrix(out, 9 * i);
+      }
+    },
+    glMatrix: ({ q }, out) => {
+      for (let i = 0, n = q.length / 4; i < n; ++i) {
+        const o = 4 * i;
+        gq[0] = q[o + 1]; gq[1] = q[o + 2]; gq[2] = q[o + 3]; gq[3] = q[o];
+        mat3.fromQuat(gm, gq);
+        storeGlMatrix(out, 9 * i);
+      }
+    },
+  },
+  {
+    id: 'm2q', title: '2. matrices -> quaternions', width: 4, check: asMatrices.quaternions,
+    RotationArray: ({ m }, out) => RotationArray.fromMatrices(m).toQuaternions(out),
+    Rotation: ({ m }, out) => {
+      for (let i = 0, n = m.length / 9; i < n; ++i) out.set(Rotation.fromMatrix(fill(p9, m, 9 * i)).toQuaternion(), 4 * i);
+    },
+    three: ({ m }, out) => {
+      for (let i = 0, n = m.length / 9; i < n; ++i) {
+        loadThreeMatrix(m, 9 * i);
+        tq.setFromRotationMatrix(tm);
+        const o = 4 * i;
+        out[o] = tq.w; out[o + 1] = tq.x; out[o + 2] = tq.y; out[o + 3] = tq.z;
+      }
+    },
+    glMatrix: ({ m }, out) => {
+      for (let i = 0, n = m.length / 9; i < n; ++i) {
+        loadGlMatrix(m, 9 * i);
+        quat.fromMat3(gq, gm);
+        const o = 4 * i;
+        out[o] = gq[3]; out[o + 1] = gq[0]; out[o + 2] = gq[1]; out[o + 3] = gq[2];
+      }
+    },
+  },
+  {
+    id: 'm2euler', title: "3. matrices -> Euler 'ZYX'", width: 3, check: asMatrices.euler,
+    RotationArray: ({ m }, out) => RotationArray.fromMatrices(m).toEuler('ZYX', out),
+    Rotation: ({ m }, out) => {
+      for (let i = 0, n = m.length / 9; i < n; ++i) out.set(Rotation.fromMatrix(fill(p9, m, 9 * i)).toEuler('ZYX').angles, 3 * i);
+    },
+    three: ({ m }, out) => {
+      // three.js 'ZYX' is R = Rz Ry Rx (intrinsic); its Euler holds the angles about x, y, z.
+      for (let i = 0, n = m.length / 9; i < n; ++i) {
+        loadThreeMatrix(m, 9 * i);
+        te.setFromRotationMatrix(tm, 'ZYX');
+        const o = 3 * i;
+        out[o] = te.z; out[o + 1] = te.y; out[o + 2] = te.x;
+      }
+    },
+    glMatrix: null, // gl-matrix has no Euler extraction
+  },
+  {
+    id: 'exp', title: '4. rotation vectors -> matrices (exp)', width: 9, check: asMatrices.matrices,
+    RotationArray: ({ e }, out) => RotationArray.fromRotationVectors(e).toMatrices(out),
+    Rotation: ({ e }, out) => {
+      for (let i = 0, n = e.length / 3; i < n; ++i) storeNested(out, 9 * i, Rotation.fromRotationVector(fill(p3, e, 3 * i)).toMatrix());
+    },
+    three: ({ e }, out) => {
+      for (let i = 0, n = e.length / 3; i < n; ++i) {
+        const o = 3 * i, x = e[o], y = e[o + 1], z = e[o + 2];
+        const angle = Math.sqrt(x * x + y * y + z * z);
+        if (angle === 0) tm.identity();
+        else tm.makeRotationAxis(taxis.set(x / angle, y / angle, z / angle), angle);
+        storeThreeMatrix(out, 9 * i);
+      }
+    },
+    glMatrix: ({ e }, out) => {
+      for (let i = 0, n = e.length / 3; i < n; ++i) {
+        const o = 3 * i, x = e[o], y = e[o + 1], z = e[o + 2];
+        const angle = Math.sqrt(x * x + y * y + z * z);
+        if (angle === 0) { gaxis[0] = 1; gaxis[1] = 0; gaxis[2] = 0; } else { gaxis[0] = x / angle; gaxis[1] = y / angle; gaxis[2] = z / angle; }
+        quat.setAxisAngle(gq, gaxis, angle);
+        mat3.fromQuat(gm, gq);
+        storeGlMatrix(out, 9 * i);
+      }
+    },
+  },
+  {
+    id: 'log', title: '5. matrices -> rotation vectors (log)', width: 3, check: asMatrices.rotationVectors,
+    RotationArray: ({ m }, out) => RotationArray.fromMatrices(m).toRotationVectors(out),
+    Rotation: ({ m }, out) => {
+      for (let i = 0, n = m.length / 9; i < n; ++i) out.set(Rotation.fromMatrix(fill(p9, m, 9 * i)).toRotationVector(), 3 * i);
+    },
+    three: ({ m }, out) => {
+      for (let i = 0, n = m.length / 9; i < n; ++i) {
+        loadThreeMatrix(m, 9 * i);
+        tv4.setAxisAngleFromRotationMatrix(tm);
+        const o = 3 * i;
+        out[o] = tv4.x * tv4.w; out[o + 1] = tv4.y * tv4.w; out[o + 2] = tv4.z * tv4.w;
+      }
+    },
+    glMatrix: ({ m }, out) => {
+      for (let i = 0, n = m.length / 9; i < n; ++i) {
+        loadGlMatrix(m, 9 * i);
+        quat.fromMat3(gq, gm);
+        const angle = quat.getAxisAngle(gaxis, gq);
+        const o = 3 * i;
+        out[o] = gaxis[0] * angle; out[o + 1] = gaxis[1] * angle; out[o + 2] = gaxis[2] * angle;
+      }
+    },
+  },
+  {
+    id: 'apply1', title: '6. one rotation applied to N vectors', width: 3, check: asMatrices.vectors,
+    RotationArray: ({ q, v }, out) => RotationArray.fromQuaternions(q.subarray(0, 4)).apply(v, out),
+    Rotation: ({ q, v }, out) => {
+      const r = Rotation.fromQuaternion(fill(p4, q, 0));
+      for (let i = 0, n = v.length / 3; i < n; ++i) out.set(r.apply(fill(p3, v, 3 * i)), 3 * i);
+    },
+    three: ({ q, v }, out) => {
+      tq.set(q[1], q[2], q[3], q[0]);
+      for (let i = 0, n = v.length / 3; i < n; ++i) {
+        const o = 3 * i;
+        tv.set(v[o], v[o + 1], v[o + 2]).applyQuaternion(tq);
+        out[o] = tv.x; out[o + 1] = tv.y; out[o + 2] = tv.z;
+      }
+    },
+    glMatrix: ({ q, v }, out) => {
+      gq[0] = q[1]; gq[1] = q[2]; gq[2] = q[3]; gq[3] = q[0];
+      for (let i = 0, n = v.length / 3; i < n; ++i) {
+        const o = 3 * i;
+        gv[0] = v[o]; gv[1] = v[o + 1]; gv[2] = v[o + 2];
+        vec3.transformQuat(gv, gv, gq);
+        out[o] = gv[0]; out[o + 1] = gv[1]; out[o + 2] = gv[2];
+      }
+    },
+  },
+  {
+    id: 'applyN', title: '7. N rotations, each applied to its vector', width: 3, check: asMatrices.vectors,
+    RotationArray: ({ q, v }, out) => RotationArray.fromQuaternions(q).apply(v, out),
+    Rotation: ({ q, v }, out) => {
+      for (let i = 0, n = v.length / 3; i < n; ++i) out.set(Rotation.fromQuaternion(fill(p4, q, 4 * i)).apply(fill(p3, v, 3 * i)), 3 * i);
+    },
+    three: ({ q, v }, out) => {
+      for (let i = 0, n = v.length / 3; i < n; ++i) {
+        const o = 3 * i, p = 4 * i;
+        tq.set(q[p + 1], q[p + 2], q[p + 3], q[p]);
+        tv.set(v[o], v[o + 1], v[o + 2]).applyQuaternion(tq);
+        out[o] = tv.x; out[o + 1] = tv.y; out[o + 2] = tv.z;
+      }
+    },
+    glMatrix: ({ q, v }, out) => {
+      for (let i = 0, n = v.length / 3; i < n; ++i) {
+        const o = 3 * i, p = 4 * i;
+        gq[0] = q[p + 1]; gq[1] = q[p + 2]; gq[2] = q[p + 3]; gq[3] = q[p];
+        gv[0] = v[o]; gv[1] = v[o + 1]; gv[2] = v[o + 2];
+        vec3.transformQuat(gv, gv, gq);
+        out[o] = gv[0]; out[o + 1] = gv[1]; out[o + 2] = gv[2];
+      }
+    },
+  },
+  {
+    id: 'slerp', title: `8. slerp of N pairs at t = ${T}`, width: 4, check: asMatrices.quaternions,
+    RotationArray: ({ q, q2 }, out) => RotationArray.fromQuaternions(q).slerp(RotationArray.fromQuaternions(q2), T).toQuaternions(out),
+    Rotation: null, // no single-value slerp on this branch (issue 5 adds one)
+    three: ({ q, q2 }, out) => {
+      for (let i = 0, n = q.length / 4; i < n; ++i) {
+        const o = 4 * i;
+        tq.set(q[o + 1], q[o + 2], q[o + 3], q[o]);
+        tq2.set(q2[o + 1], q2[o + 2], q2[o + 3], q2[o]);
+        tq.slerp(tq2, T);
+        out[o] = tq.w; out[o + 1] = tq.x; out[o + 2] = tq.y; out[o + 3] = tq.z;
+      }
+    },
+    glMatrix: ({ q, q2 }, out) => {
+      for (let i = 0, n = q.length / 4; i < n; ++i) {
+        const o = 4 * i;
+        gq[0] = q[o + 1]; gq[1] = q[o + 2]; gq[2] = q[o + 3]; gq[3] = q[o];
+        gq2[0] = q2[o + 1]; gq2[1] = q2[o + 2]; gq2[2] = q2[o + 3]; gq2[3] = q2[o];
+        quat.slerp(gq, gq, gq2, T);
+        out[o] = gq[3]; out[o + 1] = gq[0]; out[o + 2] = gq[1]; out[o + 3] = gq[2];
+      }
+    },
+  },
+];
+
+const JS_CONTESTANTS = [
+  ['RotationArray', 'RotationArray (WASM)'],
+  ['Rotation', 'Rotation loop (single-value API)'],
+  ['three', 'three.js (fast loop)'],
+  ['glMatrix', 'gl-matrix (fast loop)'],
+];
+
+// ---------------------------------------------------------------- timing
+
+function median(values) {
+  const s = [...values].sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length % 2 ? s[m] : 0.5 * (s[m - 1] + s[m]);
+}
+
+/** Median ns per element of each function, runs interleaved. */
+function measure(fns, n) {
+  const names = Object.keys(fns);
+  for (const name of names) for (let w = 0; w < WARM; ++w) fns[name]();
+  const times = Object.fromEntries(names.map((k) => [k, []]));
+  for (let r = 0; r < REPS; ++r) {
+    for (const name of names) {
+      gc();
+      const t0 = performance.now();
+      fns[name]();
+      times[name].push(((performance.now() - t0) * 1e6) / n);
+    }
+  }
+  return Object.fromEntries(names.map((k) => [k, median(times[k])]));
+}
+
+function maxAbsDiff(a, b) {
+  let d = 0;
+  for (let i = 0; i < a.length; ++i) d = Math.max(d, Math.abs(a[i] - b[i]));
+  return d;
+}
+
+function runNative(dir, n) {
+  if (!existsSync(nativeBinary)) return null;
+  const text = execFileSync(nativeBinary, [dir, String(n), String(REPS)], { encoding: 'utf8' });
+  return Object.fromEntries(text.trim().split('\n').map((line) => {
+    const [id, ns, checksum] = line.split(' ');
+    return [id, { ns: Number(ns), checksum: Number(checksum) }];
+  }));
+}
+
+const fmt = (x, digits = 1) => (x === undefined || x === null ? 'n/a' : x.toFixed(digits));
+const pad = (s, w) => String(s).padEnd(w);
+const lpad = (s, w) => String(s).padStart(w);
+
+// ---------------------------------------------------------------- run
+
+const wasmFile = readFileSync(`${root}dist/rotcalc_wasm.mjs`, 'utf8');
+const base64 = wasmFile.match(/data:application\/octet-stream;base64,([A-Za-z0-9+/=]+)/)?.[1] ?? '';
+const wasmBytes = Buffer.from(base64, 'base64').length;
+
+console.log(`rotcalc batch benchmark${quick ? ' (--quick: small N, few repetitions; numbers are a smoke test only)' : ''}`);
+console.log(`node ${process.version}; ${REPS} timed runs per contestant after ${WARM} warm-up, median; ` +
+  `ns per rotation; ratio = contestant time / RotationArray time (> 1: RotationArray faster)`);
+console.log(`dist/rotcalc_wasm.mjs ${statSync(`${root}dist/rotcalc_wasm.mjs`).size} bytes, embedded .wasm ${wasmBytes} bytes; ` +
+  `native: ${existsSync(nativeBinary) ? nativeBinary.replace(root, '') : 'not built (run ./scripts/bench)'}`);
+if (!globalThis.gc) console.log('(gc() not exposed: run with node --expose-gc for steadier numbers)');
+
+const results = {}; // results[n][task][contestant] = ns
+for (const n of SIZES) {
+  const input = inputs(n, 12345);
+  const dir = `${root}build/bench/inputs-${n}`;
+  mkdirSync(dir, { recursive: true });
+  for (const key of ['q', 'q2', 'm', 'e', 'v']) writeFileSync(`${dir}/${key}.f64`, new Uint8Array(input[key].buffer));
+  const native = runNative(dir, n);
+  const heapBefore = wasmHeapBytes();
+  results[n] = {};
+  console.log(`\n=== N = ${n.toExponential(0).replace('+', '')} (WASM heap ${heapBefore} bytes)`);
+  console.log(`${pad('task / contestant', 40)}${lpad('ns/rot', 9)}${lpad('ratio', 9)}   max |difference| vs RotationArray`);
+  for (const task of TASKS) {
+    const outs = {};
+    const fns = {};
+    for (const [key] of JS_CONTESTANTS) {
+      if (!task[key]) continue;
+      outs[key] = new Float64Array(task.width * n);
+      fns[key] = () => task[key](input, outs[key]);
+    }
+    const ns = measure(fns, n);
+    if (native) ns.native = native[task.id].ns;
+    results[n][task.id] = ns;
+    const reference = outs.RotationArray;
+    const referenceMatrices = task.check ? task.check(reference) : reference;
+    console.log(task.title);
+    for (const [key, label] of [...JS_CONTESTANTS, ['native', 'native C++ (g++ -O3 -march=native)']]) {
+      if (ns[key] === undefined) {
+        console.log(`  ${pad(label, 38)}${lpad('n/a', 9)}`);
+        continue;
+      }
+      let note = '';
+      if (key === 'native') {
+        let sum = 0;
+        for (let k = 0; k < reference.length; ++k) sum += reference[k];
+        note = `checksum rel. diff ${(Math.abs(sum - native[task.id].checksum) / Math.max(1, Math.abs(sum))).toExponential(1)}`;
+      } else if (key !== 'RotationArray') {
+        note = maxAbsDiff(task.check ? task.check(outs[key]) : outs[key], referenceMatrices).toExponential(1) +
+          (task.check ? ' (as matrices)' : '');
+      }
+      const ratio = key === 'RotationArray' ? '' : (ns[key] / ns.RotationArray).toFixed(2);
+      console.log(`  ${pad(label, 38)}${lpad(fmt(ns[key]), 9)}${lpad(ratio, 9)}   ${note}`);
+    }
+  }
+  console.log(`WASM heap after N = ${n}: ${wasmHeapBytes()} bytes (before: ${heapBefore})`);
+}
+
+// One conversion through the facade versus three.js with fresh objects.
+function single() {
+  const { q } = inputs(SINGLE_N, 777);
+  let sink = 0;
+  const fns = {
+    rotcalc: () => {
+      for (let i = 0; i < SINGLE_N; ++i) {
+        const o = 4 * i;
+        sink += Rotation.fromQuaternion([q[o], q[o + 1], q[o + 2], q[o + 3]]).toMatrix()[0][1];
+      }
+    },
+    three: () => {
+      for (let i = 0; i < SINGLE_N; ++i) {
+        const o = 4 * i;
+        sink += new Matrix4().makeRotationFromQuaternion(new Quaternion(q[o + 1], q[o + 2], q[o + 3], q[o])).toArray()[4];
+      }
+    },
+  };
+  const ns = measure(fns, SINGLE_N);
+  return { ...ns, sink };
+}
+const one = single();
+console.log(`\n=== one conversion, fresh objects (${SINGLE_N} times)`);
+console.log(`  Rotation.fromQuaternion(q).toMatrix()                      ${fmt(one.rotcalc)} ns`);
+console.log(`  new Matrix4().makeRotationFromQuaternion(new Quaternion()).toArray()  ${fmt(one.three)} ns`);
+console.log(`  ratio rotcalc / three.js: ${(one.rotcalc / one.three).toFixed(2)}`);
+
+// 10^7 rotations through each kind of call: the heap must not grow.
+function heapCheck() {
+  const n = HEAP_N;
+  const next = random(99);
+  const raw = Float64Array.from({ length: 4 * n }, () => 2 * next() - 1);
+  const before = wasmHeapBytes();
+  const t0 = performance.now();
+  const rs = RotationArray.fromQuaternions(raw);
+  const m = rs.toMatrices();
+  const back = RotationArray.fromMatrices(m);
+  const v = rs.apply(new Float64Array(3 * n).fill(1));
+  const s = rs.slerp(back, 0.5);
+  const mean = s.mean();
+  const seconds = (performance.now() - t0) / 1000;
+  const after = wasmHeapBytes();
+  return { n, before, after, seconds, ok: v.length === 3 * n && mean instanceof Rotation };
+}
+const heap = heapCheck();
+console.log(`\n=== heap growth: ${heap.n.toExponential(0).replace('+', '')} rotations through fromQuaternions, toMatrices, ` +
+  `fromMatrices, apply, slerp, mean in one call each (${heap.seconds.toFixed(1)} s)`);
+console.log(`  WASM heap before ${heap.before} bytes, after ${heap.after} bytes: growth ${((heap.after - heap.before) / 2 ** 20).toFixed(2)} MiB` +
+  ` (at start of this process: ${heapAtStart})`);
+
+// ---------------------------------------------------------------- targets
+
+console.log('\n=== targets (ratios from the runs above)');
+const lines = [];
+const verdict = (ok) => (ok ? 'met   ' : 'MISSED');
+for (const n of SIZES) {
+  const r = results[n];
+  for (const task of TASKS) {
+    const ns = r[task.id];
+    const js = Math.min(ns.three ?? Infinity, ns.glMatrix ?? Infinity);
+    const ratio = js / ns.RotationArray;
+    const need = task.id === 'm2euler' || task.id === 'log' ? 1.5 : 1.0;
+    lines.push(`${verdict(ratio > need)} N=${n.toExponential(0).replace('+', '')} ${pad(task.title, 42)} fastest JS library / RotationArray = ${ratio.toFixed(2)} (need > ${need})`);
+  }
+  for (const id of ['m2euler', 'exp', 'log', 'slerp']) {
+    const ns = r[id];
+    if (ns.native === undefined) continue;
+    const ratio = ns.RotationArray / ns.native;
+    lines.push(`${verdict(ratio <= 1.5)} N=${n.toExponential(0).replace('+', '')} ${pad(TASKS.find((t) => t.id === id).title, 42)} RotationArray / native = ${ratio.toFixed(2)} (need <= 1.5)`);
+  }
+}
+lines.push(`${verdict(one.rotcalc / one.three <= 3)} one Rotation.fromQuaternion(q).toMatrix() / three.js fresh objects = ${(one.rotcalc / one.three).toFixed(2)} (need <= 3)`);
+const growth = (heap.after - heap.before) / 2 ** 20;
+lines.push(`${verdict(growth <= 4)} WASM heap growth for ${heap.n.toExponential(0).replace('+', '')} rotations = ${growth.toFixed(2)} MiB (need <= 4)`);
+for (const line of lines) console.log(line);
+if (!heap.ok) {
+  console.error('bench: the heap-check results have the wrong shape');
+  process.exit(1);
+}
