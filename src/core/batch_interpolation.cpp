@@ -56,8 +56,7 @@ BatchResult slerp_quaternions(const double* a, std::size_t a_stride, const doubl
 
 BatchResult accumulate_outer_products(const double* q, const double* w, std::size_t n,
                                       double* sums) {
-  double m00 = sums[0], m01 = sums[1], m02 = sums[2], m03 = sums[3], m11 = sums[4],
-         m12 = sums[5], m13 = sums[6], m22 = sums[7], m23 = sums[8], m33 = sums[9];
+  double* c = sums + 10;  // Kahan compensations: the error stays O(eps), not O(n eps)
   BatchResult result;
   for (std::size_t i = 0; i < n; ++i) {
     const double wi = w ? w[i] : 1.0;
@@ -68,15 +67,17 @@ BatchResult accumulate_outer_products(const double* q, const double* w, std::siz
       break;
     }
     const double* p = q + 4 * i;
-    const double a = p[0], b = p[1], c = p[2], d = p[3];
-    const double wa = wi * a, wb = wi * b, wc = wi * c;
-    m00 += wa * a, m01 += wa * b, m02 += wa * c, m03 += wa * d;
-    m11 += wb * b, m12 += wb * c, m13 += wb * d;
-    m22 += wc * c, m23 += wc * d;
-    m33 += wi * d * d;
+    const double a = p[0], b = p[1], cc = p[2], d = p[3];
+    const double wa = wi * a, wb = wi * b, wc = wi * cc;
+    const double terms[10] = {wa * a, wa * b, wa * cc, wa * d, wb * b,
+                              wb * cc, wb * d, wc * cc, wc * d, wi * d * d};
+    for (int k = 0; k < 10; ++k) {
+      const double y = terms[k] - c[k];
+      const double t = sums[k] + y;
+      c[k] = (t - sums[k]) - y;
+      sums[k] = t;
+    }
   }
-  sums[0] = m00, sums[1] = m01, sums[2] = m02, sums[3] = m03, sums[4] = m11;
-  sums[5] = m12, sums[6] = m13, sums[7] = m22, sums[8] = m23, sums[9] = m33;
   return result;
 }
 

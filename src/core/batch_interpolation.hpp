@@ -30,8 +30,10 @@ BatchResult slerp_quaternions(const double* a, std::size_t a_stride, const doubl
 // the unit eigenvector of the largest eigenvalue of M = sum_i w_i q_i q_i^T
 // (Markley, Cheng, Crassidis, Oshman 2007). M is invariant under q_i -> -q_i,
 // so the quaternions' signs do not matter. The sum is accumulated chunk by
-// chunk into `sums`: the 10 entries of M's upper triangle in row order
-// (00, 01, 02, 03, 11, 12, 13, 22, 23, 33). `w` may be null (all weights 1).
+// chunk into `sums`, 20 doubles, zero at the start: the 10 entries of M's
+// upper triangle in row order (00, 01, 02, 03, 11, 12, 13, 22, 23, 33), then
+// their Kahan compensations, so 10^7 terms add up to an ulp-level error
+// rather than 10^7 ulps. `w` may be null (all weights 1).
 // A non-finite weight stops with Status::non_finite, a negative one with
 // Status::bad_argument, at its index (detail[0] = the weight); then `sums`
 // holds the elements before it.

@@ -83,8 +83,69 @@ export declare class Rotation {
   toString(): string;
 }
 
+/**
+ * Many rotations at once, held as N canonical unit quaternions in one
+ * Float64Array; the fast path next to Rotation (same core, so element i
+ * agrees exactly with the Rotation built from the same input). Immutable;
+ * nothing to free. Inputs are flat: Float64Array (or a plain array or another
+ * numeric typed array, converted); outputs are new Float64Arrays, or written
+ * into `out` (a Float64Array of exactly the output's length) and returned.
+ * Wrong type, shape or lengths that do not fit together: TypeError. A bad
+ * element: RangeError naming its index and values; constructors then return
+ * nothing, and apply() may have written the elements of `out` before it.
+ */
+export declare class RotationArray {
+  private constructor();
+  /** q: 4 numbers per rotation; each normalised; zero or non-finite -> RangeError. */
+  static fromQuaternions(q: NumberList, options?: QuaternionOrderOption): RotationArray;
+  /** m: 9 numbers per rotation, row-major; accepted and rejected as Rotation.fromMatrix. */
+  static fromMatrices(m: NumberList, options?: MatrixOptions): RotationArray;
+  /** e: 3 numbers per rotation, the Euler vector theta * v. */
+  static fromRotationVectors(e: NumberList, options?: DegreesOption): RotationArray;
+  /** angles: 3 numbers per rotation in the order of seq. */
+  static fromEuler(seq: EulerSequence, angles: NumberList, options?: DegreesOption): RotationArray;
+  static fromRotations(rotations: readonly Rotation[]): RotationArray;
+
+  readonly length: number;
+  /** Rotation i; negative i counts from the end; outside the array -> RangeError. */
+  at(i: number): Rotation;
+
+  /** 4 per rotation, canonical; [w, x, y, z] unless { scalarFirst: false }. */
+  toQuaternions(out?: Float64Array): Float64Array;
+  toQuaternions(options?: QuaternionOrderOption, out?: Float64Array): Float64Array;
+  /** 9 per rotation, row-major. */
+  toMatrices(out?: Float64Array): Float64Array;
+  /** 3 per rotation, norm in [0, pi] (or degrees). */
+  toRotationVectors(out?: Float64Array): Float64Array;
+  toRotationVectors(options?: DegreesOption, out?: Float64Array): Float64Array;
+  /** 3 angles per rotation in the order of seq, ranges as Rotation.toEuler (no gimbal-lock flags). */
+  toEuler(seq: EulerSequence, out?: Float64Array): Float64Array;
+  toEuler(seq: EulerSequence, options?: DegreesOption, out?: Float64Array): Float64Array;
+
+  /**
+   * Rotated vectors, 3 numbers each: 3N numbers, rotation i applied to vector i;
+   * 3 numbers (one vector), every rotation applied to it; on an array of
+   * length 1, its rotation applied to every vector. out may be vectors itself.
+   */
+  apply(vectors: NumberList, out?: Float64Array): Float64Array;
+  /** R_this[i] R_other[i] (other applied first); a Rotation or a length-1 array is used for every element. */
+  multiply(other: RotationArray | Rotation): RotationArray;
+  inverse(): RotationArray;
+  /**
+   * From this (t = 0) to other (t = 1) along the shorter arc. this, other and
+   * t each have the common length or 1 (used for every element); any finite t.
+   */
+  slerp(other: RotationArray | Rotation, t: number | NumberList): RotationArray;
+  /** Rotation angles in [0, pi] (radians): toAngleAxis().angle of each. */
+  magnitudes(out?: Float64Array): Float64Array;
+  /** The chordal L2 mean (top eigenvector of sum w_i q_i q_i^T); weights >= 0, one per rotation, not all 0. */
+  mean(weights?: NumberList): Rotation;
+  toString(): string;
+}
+
 export interface Rotcalc {
   Rotation: typeof Rotation;
+  RotationArray: typeof RotationArray;
   version: string;
 }
 

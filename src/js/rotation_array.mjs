@@ -38,13 +38,14 @@ export function wasmHeapBytes() {
 
 const token = Symbol('rotcalc.RotationArray');
 
-// Scratch layout (doubles from the start of the buffer): [0, 16) holds the
-// mean's accumulator and result, then broadcast operands, then one region per
+// Scratch layout (doubles from the start of the buffer): [0, 32) holds the
+// mean's accumulator (sums and compensations) and result, then broadcast
+// operands, then one region per
 // streamed operand. A chunk of CHUNK_DOUBLES (256 KiB) in all stays in L2
 // while it is copied in, converted and copied out.
-const RESERVED = 16;
+const RESERVED = 32;
 const SUMS = 0;
-const MEAN = 10;
+const MEAN = 20;
 const CHUNK_DOUBLES = 1 << 15;
 
 function core(where) {
@@ -298,7 +299,9 @@ export class RotationArray {
     if (!Number.isInteger(i)) throw new TypeError(`${where}: index must be an integer, got ${describe(i)}`);
     const n = this.length;
     const k = i < 0 ? i + n : i;
-    if (k < 0 || k >= n) throw new RangeError(`${where}: index ${i} is outside [${-n}, ${n - 1}] (length ${n})`);
+    if (k < 0 || k >= n) {
+      throw new RangeError(`${where}: index ${i} is outside ${n ? `[${-n}, ${n - 1}]` : 'the array'} (length ${n})`);
+    }
     const q = this.#q;
     return internal.fromCanonical(q[4 * k], q[4 * k + 1], q[4 * k + 2], q[4 * k + 3]);
   }
@@ -491,7 +494,7 @@ export class RotationArray {
       }
     }
     const base = c.scratch / 8;
-    c.heap.fill(0, base + SUMS, base + SUMS + 10);
+    c.heap.fill(0, base + SUMS, base + SUMS + 20);
     const sums = c.scratch + SUMS * 8;
     const operands = [{ data: this.#q, width: 4 }];
     if (w) operands.push({ data: w, width: 1 });

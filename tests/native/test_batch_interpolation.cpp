@@ -81,7 +81,7 @@ TEST(BatchMean, BisectorOfTwoAndSignInvariance) {
   about_z(0.3, q);
   about_z(1.1, q + 4);
   for (int k = 4; k < 8; ++k) q[k] = -q[k];  // the sign must not matter
-  double sums[10] = {}, m[4];
+  double sums[20] = {}, m[4];
   ASSERT_EQ(accumulate_outer_products(q, nullptr, 2, sums).status, Status::ok);
   ASSERT_EQ(mean_from_outer_products(sums, m), Status::ok);
   EXPECT_NEAR(z_angle(m), 0.7, 8 * eps);
@@ -112,7 +112,7 @@ TEST(BatchMean, BadWeightsAndNoWeight) {
   r = accumulate_outer_products(q, w, 2, sums);
   EXPECT_EQ(r.status, Status::non_finite);
   EXPECT_EQ(r.index, 1u);
-  double zero[10] = {}, zw[2] = {0.0, 0.0};
+  double zero[20] = {}, zw[2] = {0.0, 0.0};
   ASSERT_EQ(accumulate_outer_products(q, zw, 2, zero).status, Status::ok);
   EXPECT_EQ(mean_from_outer_products(zero, m), Status::zero_norm);
 }

@@ -1,6 +1,6 @@
 // Type-checked (never run) by tests/node/types.test.mjs: touches every public
 // name of index.d.ts; the @ts-expect-error lines must fail to type-check.
-import { init, version, Rotation, type AngleAxisPairs, type EulerAngles, type Matrix3 } from 'rotcalc';
+import { init, version, Rotation, RotationArray, type AngleAxisPairs, type EulerAngles, type Matrix3 } from 'rotcalc';
 
 async function main(): Promise<void> {
   const lib = await init();
@@ -28,6 +28,33 @@ async function main(): Promise<void> {
   const same: boolean = a.equals(b, 1e-9) && a.equals(b);
   const json = a.toJSON().quaternion;
   console.log(v, q, m, aa, kind, rv, lock, moved, angle, same, json, a.toString());
+
+  const RA: typeof RotationArray = lib.RotationArray;
+  const rs: RotationArray = RA.fromQuaternions(new Float64Array([1, 0, 0, 0]), { scalarFirst: true });
+  const rm = RA.fromMatrices([1, 0, 0, 0, 1, 0, 0, 0, 1], { orthonormalize: false, tolerance: 1e-6 });
+  const re = RA.fromRotationVectors(new Float64Array(3), { degrees: true });
+  const reu = RA.fromEuler('ZYX', [0, 0, 0], { degrees: false });
+  const rr = RA.fromRotations([a, b]);
+  const n: number = rs.length + rr.at(-1).angleTo(a);
+  const out: Float64Array = rs.toQuaternions(new Float64Array(4));
+  const outs: Float64Array[] = [
+    rs.toQuaternions({ scalarFirst: false }), rs.toQuaternions({ scalarFirst: true }, out), rm.toMatrices(),
+    rm.toMatrices(new Float64Array(9)), re.toRotationVectors(), re.toRotationVectors({ degrees: true }, new Float64Array(3)),
+    re.toRotationVectors(new Float64Array(3)), reu.toEuler('xyz'), reu.toEuler('XYZ', { degrees: true }),
+    reu.toEuler('zyz', new Float64Array(3)), rs.apply([1, 2, 3]), rs.apply(new Float64Array(3), new Float64Array(3)),
+    rs.magnitudes(), rs.magnitudes(new Float64Array(1)),
+  ];
+  const ops: RotationArray[] = [rs.multiply(rm), rs.multiply(a), rs.inverse(), rs.slerp(rm, 0.5), rs.slerp(a, new Float64Array([0.5]))];
+  const avg: Rotation = rr.mean();
+  const weighted: Rotation = rr.mean(new Float64Array([1, 2]));
+  console.log(n, outs, ops, avg, weighted, rs.toString());
+
+  // @ts-expect-error RotationArray has no public constructor
+  new RotationArray();
+  // @ts-expect-error multiply takes a Rotation or a RotationArray
+  rs.multiply([1, 0, 0, 0]);
+  // @ts-expect-error misspelt option
+  RA.fromRotationVectors([0, 0, 1], { degree: true });
 
   // @ts-expect-error a string is not a quaternion
   R.fromQuaternion('x');
