@@ -23,22 +23,44 @@ const Status = Object.freeze({
 });
 
 const DEG = Math.PI / 180;
+// Shared, frozen defaults: readOptions returns them as they are when no
+// options are given, so a call allocates nothing for them.
+const ORDER_DEFAULT = Object.freeze({ scalarFirst: true });
+const DEGREES_DEFAULT = Object.freeze({ degrees: false });
 const KINDS = ['identity', 'half-turn', 'general'];
 
-/** The loaded module: its exported functions and the scratch buffer. */
+// The functions of src/bindings/bindings.cpp.
+const BINDINGS = [
+  'from_quaternions', 'from_matrices', 'from_angle_axis', 'from_rotation_vectors', 'from_euler',
+  'to_quaternions', 'to_matrices', 'to_angle_axis', 'to_angle_axis_pairs', 'to_rotation_vectors', 'to_euler',
+  'check_matrices', 'multiply', 'inverse', 'apply', 'angle_between', 'magnitudes', 'check_finite',
+  'slerp_quaternions', 'accumulate_outer_products', 'mean_from_outer_products',
+];
+
+/**
+ * The loaded module: its exported functions and the scratch buffer. The
+ * functions are copied onto this object: a property lookup on Emscripten's
+ * module object cost more than a third of a single-value call (measured).
+ */
 class Core {
   constructor(module) {
     this.module = module;
+    for (const name of BINDINGS) this[name] = module[name];
     this.scratch = module.scratch_address(); // bytes
     this.capacity = module.scratch_doubles();
     this.inAddress = this.scratch;
     this.outAddress = this.scratch + (this.capacity / 2) * 8;
     this.inIndex = this.inAddress / 8;
     this.outIndex = this.outAddress / 8;
+    this.view = module.HEAPF64;
   }
-  /** HEAPF64 is replaced when memory grows; always read the current view. */
+  /**
+   * HEAPF64. When memory grows, the module replaces it and the old view is
+   * detached (length 0): then read the new one.
+   */
   get heap() {
-    return this.module.HEAPF64;
+    const h = this.view;
+    return h.length !== 0 ? h : (this.view = this.module.HEAPF64);
   }
   errorIndex() {
     return this.module.error_index();
@@ -177,10 +199,10 @@ export class Rotation {
   static fromQuaternion(q, options) {
     const where = 'Rotation.fromQuaternion';
     requireCore(where);
-    const { scalarFirst } = readOptions(where, options, { scalarFirst: true });
+    const { scalarFirst } = readOptions(where, options, ORDER_DEFAULT);
     const values = check.vector(where, 'q', q, 4);
     write(core.inIndex, values);
-    const s = core.module.from_quaternions(core.inAddress, 1, scalarFirst, core.outAddress);
+    const s = core.from_quaternions(core.inAddress, 1, scalarFirst, core.outAddress);
     if (s !== Status.ok) throw coreError(where, 'q', s, q);
     return readQuaternion();
   }
@@ -195,7 +217,7 @@ export class Rotation {
     check.nonNegative(where, 'options.tolerance', tolerance);
     const values = check.matrix(where, 'm', m);
     write(core.inIndex, values);
-    const s = core.module.from_matrices(core.inAddress, 1, tolerance, orthonormalize, core.outAddress, 0);
+    const s = core.from_matrices(core.inAddress, 1, tolerance, orthonormalize, core.outAddress, 0);
     if (s !== Status.ok) {
       throw coreError(where, 'm', s, m, [core.errorDetail(0), core.errorDetail(1), tolerance]);
     }
@@ -205,11 +227,11 @@ export class Rotation {
   static fromAngleAxis(angle, axis, options) {
     const where = 'Rotation.fromAngleAxis';
     requireCore(where);
-    const { degrees } = readOptions(where, options, { degrees: false });
+    const { degrees } = readOptions(where, options, DEGREES_DEFAULT);
     check.scalar(where, 'angle', angle);
     const v = check.vector(where, 'axis', axis, 3);
     write(core.inIndex, [angle, v[0], v[1], v[2]]);
-    const s = core.module.from_angle_axis(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
+    const s = core.from_angle_axis(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
     if (s !== Status.ok) throw coreError(where, 'axis', s, axis);
     return readQuaternion();
   }
@@ -217,9 +239,9 @@ export class Rotation {
   static fromRotationVector(e, options) {
     const where = 'Rotation.fromRotationVector';
     requireCore(where);
-    const { degrees } = readOptions(where, options, { degrees: false });
+    const { degrees } = readOptions(where, options, DEGREES_DEFAULT);
     write(core.inIndex, check.vector(where, 'e', e, 3));
-    const s = core.module.from_rotation_vectors(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
+    const s = core.from_rotation_vectors(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
     if (s === Status.non_finite) {
       throw new RangeError(`${where}: the length of e overflows a double: ${describe(e)}`);
     }
@@ -230,10 +252,10 @@ export class Rotation {
   static fromEuler(seq, angles, options) {
     const where = 'Rotation.fromEuler';
     requireCore(where);
-    const { degrees } = readOptions(where, options, { degrees: false });
+    const { degrees } = readOptions(where, options, DEGREES_DEFAULT);
     const { axes, intrinsic } = parseSequence(where, seq);
     write(core.inIndex, check.vector(where, 'angles', angles, 3));
-    const s = core.module.from_euler(axes[0], axes[1], axes[2], intrinsic, core.inAddress, 1,
+    const s = core.from_euler(axes[0], axes[1], axes[2], intrinsic, core.inAddress, 1,
       degrees ? DEG : 1, core.outAddress);
     if (s !== Status.ok) throw coreError(where, 'angles', s, angles);
     return readQuaternion();
@@ -241,14 +263,14 @@ export class Rotation {
 
   /** [w, x, y, z] (or [x, y, z, w] with scalarFirst: false), canonical sign. */
   toQuaternion(options) {
-    const { scalarFirst } = readOptions('Rotation.toQuaternion', options, { scalarFirst: true });
+    const { scalarFirst } = readOptions('Rotation.toQuaternion', options, ORDER_DEFAULT);
     return scalarFirst ? [this.#w, this.#x, this.#y, this.#z] : [this.#x, this.#y, this.#z, this.#w];
   }
 
   /** [[r00, r01, r02], [r10, r11, r12], [r20, r21, r22]]: R v rotates column vectors v. */
   toMatrix() {
     this.#store(core.inIndex);
-    core.module.to_matrices(core.inAddress, 1, core.outAddress);
+    core.to_matrices(core.inAddress, 1, core.outAddress);
     const h = core.heap;
     const o = core.outIndex;
     return [
@@ -260,9 +282,9 @@ export class Rotation {
 
   /** { angle, axis } with angle in [0, pi] (or [0, 180]); the identity gives axis [1, 0, 0]. */
   toAngleAxis(options) {
-    const { degrees } = readOptions('Rotation.toAngleAxis', options, { degrees: false });
+    const { degrees } = readOptions('Rotation.toAngleAxis', options, DEGREES_DEFAULT);
     this.#store(core.inIndex);
-    core.module.to_angle_axis(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
+    core.to_angle_axis(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
     const h = core.heap;
     const o = core.outIndex;
     return { angle: h[o], axis: [h[o + 1], h[o + 2], h[o + 3]] };
@@ -274,9 +296,9 @@ export class Rotation {
    * 'half-turn' [pi, v] and [pi, -v]; 'identity' [0, any axis] (one shown).
    */
   angleAxisPairs(options) {
-    const { degrees } = readOptions('Rotation.angleAxisPairs', options, { degrees: false });
+    const { degrees } = readOptions('Rotation.angleAxisPairs', options, DEGREES_DEFAULT);
     this.#store(core.inIndex);
-    core.module.to_angle_axis_pairs(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
+    core.to_angle_axis_pairs(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
     const h = core.heap;
     const o = core.outIndex;
     const pairs = [];
@@ -289,9 +311,9 @@ export class Rotation {
 
   /** The Euler vector theta * v, norm in [0, pi]. */
   toRotationVector(options) {
-    const { degrees } = readOptions('Rotation.toRotationVector', options, { degrees: false });
+    const { degrees } = readOptions('Rotation.toRotationVector', options, DEGREES_DEFAULT);
     this.#store(core.inIndex);
-    core.module.to_rotation_vectors(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
+    core.to_rotation_vectors(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
     const h = core.heap;
     const o = core.outIndex;
     return [h[o], h[o + 1], h[o + 2]];
@@ -303,11 +325,11 @@ export class Rotation {
    */
   toEuler(seq, options) {
     const where = 'Rotation.toEuler';
-    const { degrees } = readOptions(where, options, { degrees: false });
+    const { degrees } = readOptions(where, options, DEGREES_DEFAULT);
     const { axes, intrinsic } = parseSequence(where, seq);
     this.#store(core.inIndex);
     const out = core.outAddress;
-    core.module.to_euler(axes[0], axes[1], axes[2], intrinsic, core.inAddress, 1, degrees ? DEG : 1,
+    core.to_euler(axes[0], axes[1], axes[2], intrinsic, core.inAddress, 1, degrees ? DEG : 1,
       out, out + 24);
     const h = core.heap;
     const o = core.outIndex;
@@ -316,7 +338,7 @@ export class Rotation {
 
   inverse() {
     this.#store(core.inIndex);
-    core.module.inverse(core.inAddress, 1, core.outAddress);
+    core.inverse(core.inAddress, 1, core.outAddress);
     return readQuaternion();
   }
 
@@ -325,7 +347,7 @@ export class Rotation {
     check.rotation('Rotation.multiply', 'other', other, Rotation);
     this.#store(core.inIndex);
     other.#store(core.inIndex + 4);
-    core.module.multiply(core.inAddress, 4, core.inAddress + 32, 4, 1, core.outAddress);
+    core.multiply(core.inAddress, 4, core.inAddress + 32, 4, 1, core.outAddress);
     return readQuaternion();
   }
 
@@ -334,7 +356,7 @@ export class Rotation {
     const values = check.vector('Rotation.apply', 'v', v, 3);
     this.#store(core.inIndex);
     write(core.inIndex + 4, values);
-    core.module.apply(core.inAddress, 0, core.inAddress + 32, 3, 1, false, core.outAddress);
+    core.apply(core.inAddress, 0, core.inAddress + 32, 3, 1, false, core.outAddress);
     const h = core.heap;
     const o = core.outIndex;
     return [h[o], h[o + 1], h[o + 2]];
@@ -344,10 +366,10 @@ export class Rotation {
   angleTo(other, options) {
     const where = 'Rotation.angleTo';
     check.rotation(where, 'other', other, Rotation);
-    const { degrees } = readOptions(where, options, { degrees: false });
+    const { degrees } = readOptions(where, options, DEGREES_DEFAULT);
     this.#store(core.inIndex);
     other.#store(core.inIndex + 4);
-    core.module.angle_between(core.inAddress, 4, core.inAddress + 32, 4, 1, degrees ? DEG : 1,
+    core.angle_between(core.inAddress, 4, core.inAddress + 32, 4, 1, degrees ? DEG : 1,
       core.outAddress);
     return core.heap[core.outIndex];
   }

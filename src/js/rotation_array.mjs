@@ -233,7 +233,7 @@ export class RotationArray {
     const { scalarFirst } = readOptions(where, options, { scalarFirst: true });
     const data = flat(where, 'q', q, 4, 'quaternion');
     return RotationArray.#build(where, 'q', 'quaternion', data, 4,
-      (c, i, n, o) => c.module.from_quaternions(i, n, scalarFirst, o));
+      (c, i, n, o) => c.from_quaternions(i, n, scalarFirst, o));
   }
 
   /** m: 9 numbers per rotation, row-major; accepted and rejected as Rotation.fromMatrix does. */
@@ -245,7 +245,7 @@ export class RotationArray {
     }
     const data = flat(where, 'm', m, 9, 'matrix');
     return RotationArray.#build(where, 'm', 'matrix', data, 9,
-      (c, i, n, o) => c.module.from_matrices(i, n, tolerance, orthonormalize, o, 0),
+      (c, i, n, o) => c.from_matrices(i, n, tolerance, orthonormalize, o, 0),
       (c) => [c.errorDetail(0), c.errorDetail(1), tolerance]);
   }
 
@@ -256,7 +256,7 @@ export class RotationArray {
     const data = flat(where, 'e', e, 3, 'rotation vector');
     const scale = degrees ? DEG : 1;
     return RotationArray.#build(where, 'e', 'rotation vector', data, 3,
-      (c, i, n, o) => c.module.from_rotation_vectors(i, n, scale, o));
+      (c, i, n, o) => c.from_rotation_vectors(i, n, scale, o));
   }
 
   /** angles: 3 numbers per rotation, in the order of seq (see Rotation.fromEuler). */
@@ -267,7 +267,7 @@ export class RotationArray {
     const data = flat(where, 'angles', angles, 3, 'angle triple');
     const scale = degrees ? DEG : 1;
     return RotationArray.#build(where, 'angles', 'angle triple', data, 3,
-      (c, i, n, o) => c.module.from_euler(axes[0], axes[1], axes[2], intrinsic, i, n, scale, o));
+      (c, i, n, o) => c.from_euler(axes[0], axes[1], axes[2], intrinsic, i, n, scale, o));
   }
 
   /** The rotations of an array of Rotation values, in order. */
@@ -342,7 +342,7 @@ export class RotationArray {
   /** 9 numbers per rotation, row-major. */
   toMatrices(out) {
     return this.#export('RotationArray.toMatrices', 9, out, '9 per rotation',
-      (c, q, n, o) => c.module.to_matrices(q, n, o));
+      (c, q, n, o) => c.to_matrices(q, n, o));
   }
 
   /** 3 numbers per rotation, norm in [0, pi] (or degrees). Called as (out), (options) or (options, out). */
@@ -351,7 +351,7 @@ export class RotationArray {
     const [{ degrees }, target] = optionsAndOut(where, options, out, { degrees: false });
     const scale = degrees ? DEG : 1;
     return this.#export(where, 3, target, '3 per rotation',
-      (c, q, n, o) => c.module.to_rotation_vectors(q, n, scale, o));
+      (c, q, n, o) => c.to_rotation_vectors(q, n, scale, o));
   }
 
   /**
@@ -365,13 +365,13 @@ export class RotationArray {
     const { axes, intrinsic } = parseSequence(where, seq);
     const scale = degrees ? DEG : 1;
     return this.#export(where, 3, target, '3 per rotation',
-      (c, q, n, o) => c.module.to_euler(axes[0], axes[1], axes[2], intrinsic, q, n, scale, o, 0));
+      (c, q, n, o) => c.to_euler(axes[0], axes[1], axes[2], intrinsic, q, n, scale, o, 0));
   }
 
   /** The rotation angle of each, in [0, pi]: toAngleAxis().angle of each element. */
   magnitudes(out) {
     return this.#export('RotationArray.magnitudes', 1, out, '1 per rotation',
-      (c, q, n, o) => c.module.magnitudes(q, n, 1, o));
+      (c, q, n, o) => c.magnitudes(q, n, 1, o));
   }
 
   /** R_i^-1 of each. */
@@ -380,7 +380,7 @@ export class RotationArray {
     const c = core(where);
     const q = new Float64Array(this.#q.length);
     run(c, this.length, [{ data: this.#q, width: 4 }, { data: q, width: 4, output: true }],
-      (a, n) => c.module.inverse(a[0], n, a[1]));
+      (a, n) => c.inverse(a[0], n, a[1]));
     return new RotationArray(token, q);
   }
 
@@ -400,7 +400,7 @@ export class RotationArray {
     const B = operand(b.data, 4, b.length);
     if (n === 1) A.broadcast = B.broadcast = false;
     run(c, n, [A, B, { data: q, width: 4, output: true }],
-      (a, count) => c.module.multiply(a[0], A.broadcast ? 0 : 4, a[1], B.broadcast ? 0 : 4, count, a[2]));
+      (a, count) => c.multiply(a[0], A.broadcast ? 0 : 4, a[1], B.broadcast ? 0 : 4, count, a[2]));
     return new RotationArray(token, q);
   }
 
@@ -428,10 +428,10 @@ export class RotationArray {
     }
     const bad = run(c, n, [Q, V, { data: result, width: 3, output: true }], (a, count) => {
       if (!V.broadcast) {
-        const s = c.module.check_finite(a[1], count, 3);
+        const s = c.check_finite(a[1], count, 3);
         if (s) return s;
       }
-      c.module.apply(a[0], Q.broadcast ? 0 : 4, a[1], V.broadcast ? 0 : 3, count, false, a[2]);
+      c.apply(a[0], Q.broadcast ? 0 : 4, a[1], V.broadcast ? 0 : 3, count, false, a[2]);
       return 0;
     });
     if (bad) {
@@ -468,7 +468,7 @@ export class RotationArray {
     const T = operand(times, 1, times.length);
     if (n === 1) A.broadcast = B.broadcast = T.broadcast = false;
     const bad = run(c, n, [A, B, T, { data: q, width: 4, output: true }],
-      (a, count) => c.module.slerp_quaternions(a[0], A.broadcast ? 0 : 4, a[1], B.broadcast ? 0 : 4,
+      (a, count) => c.slerp_quaternions(a[0], A.broadcast ? 0 : 4, a[1], B.broadcast ? 0 : 4,
         a[2], T.broadcast ? 0 : 1, count, a[3]));
     if (bad) throw new RangeError(`${where}: t[${bad.index}] must be a finite number, got ${times[bad.index]}`);
     return new RotationArray(token, q);
@@ -498,12 +498,12 @@ export class RotationArray {
     const sums = c.scratch + SUMS * 8;
     const operands = [{ data: this.#q, width: 4 }];
     if (w) operands.push({ data: w, width: 1 });
-    const bad = run(c, n, operands, (a, count) => c.module.accumulate_outer_products(a[0], w ? a[1] : 0, count, sums));
+    const bad = run(c, n, operands, (a, count) => c.accumulate_outer_products(a[0], w ? a[1] : 0, count, sums));
     if (bad) {
       const rule = bad.status === internal.Status.non_finite ? 'must be finite' : 'must be >= 0';
       throw new RangeError(`${where}: weights[${bad.index}] ${rule}, got ${w[bad.index]}`);
     }
-    const s = c.module.mean_from_outer_products(sums, c.scratch + MEAN * 8);
+    const s = c.mean_from_outer_products(sums, c.scratch + MEAN * 8);
     if (s === internal.Status.zero_norm) throw new RangeError(`${where}: every weight is 0; the mean is undefined`);
     if (s === internal.Status.non_finite) {
       throw new RangeError(`${where}: the weights are too large: their sum overflows a double`);
