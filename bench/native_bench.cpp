@@ -109,15 +109,13 @@ int main(int argc, char** argv) {
        [&] {
          double q[4];
          require(rotcalc::from_quaternions(qa.data(), 1, true, q).status == Status::ok, "apply1");
-         require(rotcalc::check_finite(v.data(), n, 3).status == Status::ok, "apply1");
-         rotcalc::apply(q, 0, v.data(), 3, n, false, o);
+         require(rotcalc::apply_checked(q, 0, v.data(), 3, n, o).status == Status::ok, "apply1");
        }},
       {"applyN", 3,
        [&] {
          std::vector<double> q(4 * n);
          require(rotcalc::from_quaternions(qa.data(), n, true, q.data()).status == Status::ok, "applyN");
-         require(rotcalc::check_finite(v.data(), n, 3).status == Status::ok, "applyN");
-         rotcalc::apply(q.data(), 4, v.data(), 3, n, false, o);
+         require(rotcalc::apply_checked(q.data(), 4, v.data(), 3, n, o).status == Status::ok, "applyN");
        }},
       {"slerp", 4,
        [&] {

@@ -92,8 +92,8 @@ void angle_between(Address a, std::size_t as, Address b, std::size_t bs, std::si
 void magnitudes(Address q, std::size_t n, double scale, Address o) {
   rotcalc::magnitudes(in(q), n, scale, out(o));
 }
-int check_finite(Address v, std::size_t n, std::size_t width) {
-  return report(rotcalc::check_finite(in(v), n, width));
+int apply_checked(Address q, std::size_t qs, Address v, std::size_t vs, std::size_t n, Address o) {
+  return report(rotcalc::apply_checked(in(q), qs, in(v), vs, n, out(o)));
 }
 int slerp_quaternions(Address a, std::size_t as, Address b, std::size_t bs, Address t,
                       std::size_t ts, std::size_t n, Address q) {
@@ -132,7 +132,7 @@ EMSCRIPTEN_BINDINGS(rotcalc) {
   function("apply", &apply);
   function("angle_between", &angle_between);
   function("magnitudes", &magnitudes);
-  function("check_finite", &check_finite);
+  function("apply_checked", &apply_checked);
   function("slerp_quaternions", &slerp_quaternions);
   function("accumulate_outer_products", &accumulate_outer_products);
   function("mean_from_outer_products", &mean_from_outer_products);

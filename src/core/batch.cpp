@@ -2,8 +2,6 @@
 
 #include <Eigen/Core>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 
 #include "core/angle_axis.hpp"
 #include "core/matrix.hpp"
@@ -216,21 +214,17 @@ void magnitudes(const double* q, std::size_t n, double scale, double* out) {
   to_units(out, n, 1, 1, scale);
 }
 
-BatchResult check_finite(const double* v, std::size_t n, std::size_t width) {
-  const std::size_t count = n * width;
-  // One branch-free pass over the chunk (a double is NaN or infinite exactly
-  // when its 11 exponent bits are all set; integer ops, so no FP dependency
-  // chain); the position is looked up only on failure.
-  constexpr std::uint64_t exponent = 0x7ff0000000000000ull;
-  std::uint64_t bad = 0;
-  for (std::size_t k = 0; k < count; ++k) {
-    std::uint64_t bits;
-    std::memcpy(&bits, v + k, sizeof bits);
-    bad |= static_cast<std::uint64_t>((bits & exponent) == exponent);
+BatchResult apply_checked(const double* q, std::size_t q_stride, const double* v,
+                          std::size_t v_stride, std::size_t n, double* out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* p = v + v_stride * i;
+    // x - x is 0 for a finite x and NaN otherwise (no overflow, unlike x + y + z).
+    if (!((p[0] - p[0]) + (p[1] - p[1]) + (p[2] - p[2]) == 0.0)) {
+      const int k = !std::isfinite(p[0]) ? 0 : !std::isfinite(p[1]) ? 1 : 2;
+      return fail(Status::non_finite, i, k);
+    }
+    store3(rotate(load(q + q_stride * i), load3(p)), out + 3 * i);
   }
-  if (!bad) return {};
-  for (std::size_t k = 0; k < count; ++k)
-    if (!std::isfinite(v[k])) return fail(Status::non_finite, k / width, static_cast<double>(k % width));
   return {};
 }
 

@@ -57,10 +57,12 @@ void angle_between(const double* a, std::size_t a_stride, const double* b, std::
 // to_angle_axis, to the bit.
 void magnitudes(const double* q, std::size_t n, double scale, double* out);
 
-// The first element (of `width` doubles each) holding a NaN or an infinity:
-// Status::non_finite with its index and detail[0] = the offending double's
-// position within the element; Status::ok when all n are finite. For inputs
-// such as vectors that the kernels take as they are.
-BatchResult check_finite(const double* v, std::size_t n, std::size_t width);
+// apply() for vectors straight from a user: each vector is checked as it is
+// read (a separate pass over them cost as much as the rotation itself). A NaN
+// or an infinity stops with Status::non_finite at the vector's index and
+// detail[0] = the position (0, 1, 2) within it; outputs before the index are
+// written, the rest untouched.
+BatchResult apply_checked(const double* q, std::size_t q_stride, const double* v,
+                          std::size_t v_stride, std::size_t n, double* out);
 
 }  // namespace rotcalc

@@ -33,7 +33,7 @@ const KINDS = ['identity', 'half-turn', 'general'];
 const BINDINGS = [
   'from_quaternions', 'from_matrices', 'from_angle_axis', 'from_rotation_vectors', 'from_euler',
   'to_quaternions', 'to_matrices', 'to_angle_axis', 'to_angle_axis_pairs', 'to_rotation_vectors', 'to_euler',
-  'check_matrices', 'multiply', 'inverse', 'apply', 'angle_between', 'magnitudes', 'check_finite',
+  'check_matrices', 'multiply', 'inverse', 'apply', 'angle_between', 'magnitudes', 'apply_checked',
   'slerp_quaternions', 'accumulate_outer_products', 'mean_from_outer_products',
 ];
 

@@ -426,14 +426,8 @@ export class RotationArray {
       const k = element(v, 0, 3).findIndex((x) => !Number.isFinite(x));
       if (k >= 0) throw new RangeError(`${where}: vectors[${k}] must be a finite number, got ${v[k]} in ${describe(v)}`);
     }
-    const bad = run(c, n, [Q, V, { data: result, width: 3, output: true }], (a, count) => {
-      if (!V.broadcast) {
-        const s = c.check_finite(a[1], count, 3);
-        if (s) return s;
-      }
-      c.apply(a[0], Q.broadcast ? 0 : 4, a[1], V.broadcast ? 0 : 3, count, false, a[2]);
-      return 0;
-    });
+    const bad = run(c, n, [Q, V, { data: result, width: 3, output: true }],
+      (a, count) => c.apply_checked(a[0], Q.broadcast ? 0 : 4, a[1], V.broadcast ? 0 : 3, count, a[2]));
     if (bad) {
       const k = bad.index * 3 + c.errorDetail(0);
       throw new RangeError(`${where}: vector ${bad.index} (vectors[${3 * bad.index}..${3 * bad.index + 2}]): ` +

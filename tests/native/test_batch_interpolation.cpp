@@ -1,6 +1,6 @@
 // Batch slerp and chordal mean, checked against hand-derived rotations about
 // one axis (where slerp is linear in the angle and the mean is the bisector),
-// plus magnitudes and check_finite.
+// plus magnitudes and apply_checked.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -92,7 +92,7 @@ TEST(BatchMean, WeightsAndChunkedAccumulation) {
   // Weights 3 and 1 on rotations by +-a about z: the chordal mean maximises
   // 3 cos^2((a - x)/2) + cos^2((a + x)/2), i.e. tan(x) = (3 - 1) sin(a) / ((3 + 1) cos(a)).
   const double a = 0.6;
-  double q[8], w[2] = {3.0, 1.0}, sums[10] = {}, m[4];
+  double q[8], w[2] = {3.0, 1.0}, sums[20] = {}, m[4];
   about_z(a, q);
   about_z(-a, q + 4);
   ASSERT_EQ(accumulate_outer_products(q, w, 1, sums).status, Status::ok);  // two chunks
@@ -102,7 +102,7 @@ TEST(BatchMean, WeightsAndChunkedAccumulation) {
 }
 
 TEST(BatchMean, BadWeightsAndNoWeight) {
-  double q[8] = {1, 0, 0, 0, 0, 1, 0, 0}, sums[10] = {}, m[4];
+  double q[8] = {1, 0, 0, 0, 0, 1, 0, 0}, sums[20] = {}, m[4];
   double w[2] = {1.0, -2.0};
   BatchResult r = accumulate_outer_products(q, w, 2, sums);
   EXPECT_EQ(r.status, Status::bad_argument);
@@ -132,15 +132,24 @@ TEST(BatchMagnitudes, AnglesOfHandPickedRotations) {
   EXPECT_NEAR(out[0], 180.0, 1e-13);
 }
 
-TEST(BatchCheckFinite, FirstBadElementAndPosition) {
-  double v[9] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  EXPECT_EQ(check_finite(v, 3, 3).status, Status::ok);
+TEST(BatchApplyChecked, RotatesLikeApplyAndStopsAtTheFirstNonFiniteVector) {
+  double q[4];
+  about_z(0.5 * pi, q);  // x -> y
+  double v[9] = {1, 0, 0, 1e308, 1e308, 1e308, 0, 0, 0};
+  double out[9] = {}, expected[9];
+  ASSERT_EQ(apply_checked(q, 0, v, 3, 3, out).status, Status::ok);  // huge but finite is fine
+  apply(q, 0, v, 3, 3, false, expected);
+  for (int k = 0; k < 9; ++k) EXPECT_EQ(out[k], expected[k]) << k;
+  EXPECT_NEAR(out[1], 1.0, eps);
   v[7] = -std::numeric_limits<double>::infinity();
   v[8] = std::numeric_limits<double>::quiet_NaN();
-  const BatchResult r = check_finite(v, 3, 3);
+  double partial[9] = {7, 7, 7, 7, 7, 7, 7, 7, 7};
+  const BatchResult r = apply_checked(q, 0, v, 3, 3, partial);
   EXPECT_EQ(r.status, Status::non_finite);
   EXPECT_EQ(r.index, 2u);
   EXPECT_EQ(r.detail[0], 1.0);
+  EXPECT_EQ(partial[3], expected[3]);  // vector 1 written
+  EXPECT_EQ(partial[6], 7.0);          // vector 2 untouched
 }
 
 }  // namespace
