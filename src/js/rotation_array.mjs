@@ -40,9 +40,9 @@ const token = Symbol('rotcalc.RotationArray');
 
 // Scratch layout (doubles from the start of the buffer): [0, 32) holds the
 // mean's accumulator (sums and compensations) and result, then broadcast
-// operands, then one region per
-// streamed operand. A chunk of CHUNK_DOUBLES (256 KiB) in all stays in L2
-// while it is copied in, converted and copied out.
+// operands, then one region per streamed operand. A chunk of CHUNK_DOUBLES
+// (256 KiB) in all stays in L2 while it is copied in, converted and copied
+// out; 2^12 to 2^17 doubles measured within 10% of each other.
 const RESERVED = 32;
 const SUMS = 0;
 const MEAN = 20;
@@ -113,6 +113,7 @@ function run(c, n, operands, call) {
  * (plain arrays and other numeric typed arrays are converted).
  */
 function flat(where, name, value, width, what) {
+  const per = width === 1 ? `one number per ${what}` : `${width} numbers per ${what}`;
   let data;
   if (value instanceof Float64Array) data = value;
   else if (ArrayBuffer.isView(value) && !(value instanceof DataView) && !(value instanceof BigInt64Array) &&
@@ -122,12 +123,12 @@ function flat(where, name, value, width, what) {
     for (let i = 0; i < value.length; ++i) {
       if (typeof value[i] !== 'number') {
         throw new TypeError(`${where}: ${name}[${i}] must be a number, got ${describe(value[i])}` +
-          (Array.isArray(value[i]) ? ` (${name} is flat: ${width} numbers per ${what}, one after another)` : ''));
+          (Array.isArray(value[i]) ? ` (${name} is flat: ${per}, one after another)` : ''));
       }
     }
     data = Float64Array.from(value);
   } else {
-    throw new TypeError(`${where}: ${name} must be a Float64Array (or an array of numbers) of ${width} numbers per ${what}, got ${describe(value)}`);
+    throw new TypeError(`${where}: ${name} must be a Float64Array (or an array of numbers) of ${per}, got ${describe(value)}`);
   }
   if (data.length % width !== 0) {
     throw new TypeError(`${where}: ${name} must hold ${width} numbers per ${what}; its length ${data.length} is not a multiple of ${width}`);
@@ -146,7 +147,10 @@ function output(where, out, length, what) {
 
 /** (options?, out?) or (out): a typed array where the options go is `out`. */
 function optionsAndOut(where, options, out, defaults) {
-  if (ArrayBuffer.isView(options) && out === undefined) return [defaults, options];
+  if (ArrayBuffer.isView(options)) {
+    if (out !== undefined) throw new TypeError(`${where}: pass (out), (options) or (options, out); got two arrays`);
+    return [defaults, options];
+  }
   return [readOptions(where, options, defaults), out];
 }
 
@@ -322,7 +326,6 @@ export class RotationArray {
   toQuaternions(options, out) {
     const where = 'RotationArray.toQuaternions';
     const [{ scalarFirst }, target] = optionsAndOut(where, options, out, { scalarFirst: true });
-    core(where);
     const q = this.#q;
     const result = output(where, target, q.length, '4 per rotation');
     if (scalarFirst) {
@@ -452,8 +455,10 @@ export class RotationArray {
     if (typeof t === 'number') {
       if (!Number.isFinite(t)) throw new RangeError(`${where}: t must be a finite number, got ${t}`);
       times = Float64Array.of(t);
-    } else {
+    } else if (Array.isArray(t) || ArrayBuffer.isView(t)) {
       times = flat(where, 't', t, 1, 'element');
+    } else {
+      throw new TypeError(`${where}: t must be a number, or one number per element (a Float64Array or an array), got ${describe(t)}`);
     }
     const n = commonLength(where, [this.length, b.length, times.length], ['this', 'other', 't']);
     const q = new Float64Array(4 * n);

@@ -166,6 +166,9 @@ test('lengths that do not fit together are TypeErrors naming both', () => {
   throwsWith(() => rs.multiply([1, 0, 0, 0]), TypeError, /other must be a RotationArray or a Rotation/);
   throwsWith(() => RotationArray.fromQuaternions(Q, { scalar_first: true }), TypeError, /unknown option "scalar_first"/);
   throwsWith(() => rs.toEuler('ZYZX'), RangeError, /seq must be 3 letters/);
+  throwsWith(() => rs.toRotationVectors(new Float64Array(3 * N), new Float64Array(3 * N)), TypeError, /pass \(out\), \(options\) or \(options, out\)/);
+  throwsWith(() => rs.slerp(rs, '0.5'), TypeError, /t must be a number, or one number per element/);
+  throwsWith(() => rs.mean('1'), TypeError, /weights must be a Float64Array \(or an array of numbers\) of one number per rotation/);
 });
 
 test('a bad element in the middle: RangeError naming its index and value; nothing returned; the module keeps working', () => {
