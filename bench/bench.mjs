@@ -14,11 +14,13 @@
 //
 //   node --expose-gc bench/bench.mjs [--quick] [--sizes 1e5,1e6] [--native <binary>]
 import { execFileSync } from 'node:child_process';
+import { cpus, loadavg } from 'node:os';
 import { existsSync, mkdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { performance } from 'node:perf_hooks';
 import { Euler, Matrix4, Quaternion, Vector3, Vector4 } from 'three';
 import glMatrix from 'gl-matrix';
+import createRotcalcModule from '../dist/rotcalc_wasm.mjs';
 import { init } from '../src/js/index.mjs';
 import { wasmHeapBytes } from '../src/js/rotation_array.mjs';
 
@@ -55,9 +57,16 @@ function random(seed) {
 }
 
 /** N rotations (canonical unit quaternions), their matrices and rotation vectors, N vectors. */
+/** count uniform numbers in [-1, 1). */
+function uniformArray(count, next) {
+  const a = new Float64Array(count);
+  for (let i = 0; i < count; ++i) a[i] = 2 * next() - 1;
+  return a;
+}
+
 function inputs(n, seed) {
   const next = random(seed);
-  const uniform = (count) => Float64Array.from({ length: count }, () => 2 * next() - 1);
+  const uniform = (count) => uniformArray(count, next);
   const rs = RotationArray.fromQuaternions(uniform(4 * n));
   const rs2 = RotationArray.fromQuaternions(uniform(4 * n));
   return {
@@ -375,6 +384,8 @@ console.log(`node ${process.version}; ${REPS} timed runs per contestant after ${
   `ns per rotation; ratio = contestant time / RotationArray time (> 1: RotationArray faster)`);
 console.log(`dist/rotcalc_wasm.mjs ${statSync(`${root}dist/rotcalc_wasm.mjs`).size} bytes, embedded .wasm ${wasmBytes} bytes; ` +
   `native: ${existsSync(nativeBinary) ? nativeBinary.replace(root, '') : 'not built (run ./scripts/bench)'}`);
+console.log(`machine: ${cpus().length} x ${cpus()[0]?.model ?? 'unknown CPU'}; load average at start ${loadavg().map((x) => x.toFixed(2)).join(' ')} ` +
+  '(other processes on the machine share its cores: numbers move with the load)');
 if (!globalThis.gc) console.log('(gc() not exposed: run with node --expose-gc for steadier numbers)');
 
 const results = {}; // results[n][task][contestant] = ns
@@ -423,6 +434,56 @@ for (const n of SIZES) {
   console.log(`WASM heap after N = ${n}: ${wasmHeapBytes()} bytes (before: ${heapBefore})`);
 }
 
+// Where RotationArray's time goes: the core's kernels called directly on
+// data already in the WASM heap (a second instance of the module, so the
+// facade's state is untouched), and the cost of moving doubles in and out.
+function breakdown() {
+  return createRotcalcModule().then((M) => {
+    const n = 2048;
+    const base = M.scratch_address();
+    const at = (k) => base + 8 * k * n; // k * n doubles in: 33 n < scratch_doubles()
+    if (33 * n > M.scratch_doubles()) throw new Error('bench: breakdown regions exceed the scratch buffer');
+    const h = M.HEAPF64;
+    const src = inputs(n, 4242);
+    h.set(src.q, at(0) / 8);
+    h.set(src.q2, at(4) / 8);
+    h.set(src.m, at(8) / 8);
+    h.set(src.e, at(17) / 8);
+    h.set(src.v, at(20) / 8);
+    h[at(23) / 8] = T;
+    const out = at(24), tmp = new Float64Array(9 * n);
+    const zyx = [2, 1, 0, true];
+    const kernels = {
+      'from_quaternions (normalise, canonical)': () => M.from_quaternions(at(0), n, true, out),
+      'to_matrices': () => M.to_matrices(at(0), n, out),
+      'from_matrices (check R, Shepperd)': () => M.from_matrices(at(8), n, 1e-6, false, out, 0),
+      "to_euler 'ZYX' (3 atan2)": () => M.to_euler(...zyx, at(0), n, 1, out, 0),
+      'from_rotation_vectors (exp: sin, cos)': () => M.from_rotation_vectors(at(17), n, 1, out),
+      'to_rotation_vectors (log: 1 atan2)': () => M.to_rotation_vectors(at(0), n, 1, out),
+      'apply_checked (one rotation per vector)': () => M.apply_checked(at(0), 4, at(20), 3, n, out),
+      'slerp_quaternions (atan2, 2 sin)': () => M.slerp_quaternions(at(0), 4, at(4), 4, at(23), 0, n, out),
+      'copy 9 doubles in and out (HEAPF64.set, Float64Array.set)': () => {
+        h.set(src.m, at(8) / 8);
+        tmp.set(h.subarray(at(8) / 8, at(8) / 8 + 9 * n));
+      },
+    };
+    const best = {};
+    for (let w = 0; w < 20; ++w) for (const f of Object.values(kernels)) f();
+    for (let r = 0; r < (quick ? 5 : 41); ++r) {
+      for (const [name, f] of Object.entries(kernels)) {
+        const t0 = performance.now();
+        f();
+        const t = ((performance.now() - t0) * 1e6) / n;
+        (best[name] ??= []).push(t);
+      }
+    }
+    return Object.fromEntries(Object.entries(best).map(([k, v]) => [k, median(v)]));
+  });
+}
+const parts = await breakdown();
+console.log(`\n=== where RotationArray's time goes: core kernels on data already in the WASM heap (2048 rotations, median)`);
+for (const [name, ns] of Object.entries(parts)) console.log(`  ${pad(name, 58)}${lpad(fmt(ns, 2), 8)} ns per rotation`);
+
 // One conversion through the facade versus three.js with fresh objects.
 function single() {
   const { q } = inputs(SINGLE_N, 777);
@@ -454,7 +515,7 @@ console.log(`  ratio rotcalc / three.js: ${(one.rotcalc / one.three).toFixed(2)}
 function heapCheck() {
   const n = HEAP_N;
   const next = random(99);
-  const raw = Float64Array.from({ length: 4 * n }, () => 2 * next() - 1);
+  const raw = uniformArray(4 * n, next);
   const before = wasmHeapBytes();
   const t0 = performance.now();
   const rs = RotationArray.fromQuaternions(raw);
@@ -498,6 +559,7 @@ lines.push(`${verdict(one.rotcalc / one.three <= 3)} one Rotation.fromQuaternion
 const growth = (heap.after - heap.before) / 2 ** 20;
 lines.push(`${verdict(growth <= 4)} WASM heap growth for ${heap.n.toExponential(0).replace('+', '')} rotations = ${growth.toFixed(2)} MiB (need <= 4)`);
 for (const line of lines) console.log(line);
+console.log(`load average at the end ${loadavg().map((x) => x.toFixed(2)).join(' ')}`);
 if (!heap.ok) {
   console.error('bench: the heap-check results have the wrong shape');
   process.exit(1);
