@@ -97,7 +97,8 @@ else()
       tests/native/test_chapter.cpp
       tests/native/test_euler.cpp
       tests/native/test_batch.cpp
-      tests/native/test_batch_interpolation.cpp)
+      tests/native/test_batch_interpolation.cpp
+      tests/native/test_atan2.cpp)
     target_link_libraries(rotcalc_native_tests PRIVATE rotcalc_core GTest::gtest_main)
     if(ROTCALC_SANITIZE)
       foreach(t rotcalc_core rotcalc_native_tests)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/atan2.hpp"
 #include "core/quaternion.hpp"
 
 namespace rotcalc {
@@ -31,7 +32,7 @@ AngleAxis angle_axis_from_quaternion(const Quaternion& q) {
   const Quaternion c = canonical(q);  // w >= 0 puts theta in [0, pi]
   const double s = stable_norm(c.x, c.y, c.z);
   if (s == 0.0) return {0.0, Vector3::UnitX()};
-  return {2.0 * std::atan2(s, c.w), Vector3(c.x / s, c.y / s, c.z / s)};
+  return {2.0 * fast_atan2(s, c.w), Vector3(c.x / s, c.y / s, c.z / s)};
 }
 
 AngleAxisPairs angle_axis_pairs(const Quaternion& q) {

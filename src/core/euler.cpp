@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/atan2.hpp"
 #include "core/quaternion.hpp"
 
 namespace rotcalc {
@@ -78,10 +79,10 @@ EulerAngles euler_from_quaternion(const EulerSequence& seq, const Quaternion& q)
   EulerAngles out;
   Vector3& angle = out.angles;
   const double cd = stable_norm(c, d), ab = stable_norm(a, b);
-  angle[1] = 2.0 * std::atan2(cd, ab);  // in [0, pi]
+  angle[1] = 2.0 * fast_atan2(cd, ab);  // in [0, pi]
   out.gimbal_lock = std::abs(angle[1]) <= gimbal_lock_band || std::abs(angle[1] - pi) <= gimbal_lock_band;
 
-  const double half_sum = std::atan2(b, a), half_diff = std::atan2(d, c);
+  const double half_sum = fast_atan2(b, a), half_diff = fast_atan2(d, c);
   if (cd == 0.0) {  // middle angle exactly 0: only first + third is defined
     angle[2] = 0.0;
     angle[0] = 2.0 * half_sum;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/atan2.hpp"
 #include "core/quaternion.hpp"
 
 namespace rotcalc {
@@ -44,7 +45,7 @@ Vector3 rotation_vector_from_quaternion(const Quaternion& q) {
   const Quaternion c = canonical(q);
   const double s = stable_norm(c.x, c.y, c.z);
   if (s == 0.0) return Vector3::Zero();
-  const double k = 2.0 * std::atan2(s, c.w) / s;
+  const double k = 2.0 * fast_atan2(s, c.w) / s;
   return Vector3(k * c.x, k * c.y, k * c.z);
 }
 
