@@ -339,9 +339,9 @@ function median(values) {
 }
 
 /** Median ns per element of each function, runs interleaved. */
-function measure(fns, n) {
+function measure(fns, n, warm = WARM) {
   const names = Object.keys(fns);
-  for (const name of names) for (let w = 0; w < WARM; ++w) fns[name]();
+  for (const name of names) for (let w = 0; w < warm; ++w) fns[name]();
   const times = Object.fromEntries(names.map((k) => [k, []]));
   for (let r = 0; r < REPS; ++r) {
     for (const name of names) {
@@ -387,6 +387,36 @@ console.log(`dist/rotcalc_wasm.mjs ${statSync(`${root}dist/rotcalc_wasm.mjs`).si
 console.log(`machine: ${cpus().length} x ${cpus()[0]?.model ?? 'unknown CPU'}; load average at start ${loadavg().map((x) => x.toFixed(2)).join(' ')} ` +
   '(other processes on the machine share its cores: numbers move with the load)');
 if (!globalThis.gc) console.log('(gc() not exposed: run with node --expose-gc for steadier numbers)');
+
+// One conversion through the facade versus three.js with fresh objects,
+// measured first, while the JIT has seen nothing else (later, the
+// single-value loops of every task make the facade's shared helpers
+// polymorphic, and the same call measured about twice as slow).
+function single() {
+  const { q } = inputs(SINGLE_N, 777);
+  let sink = 0;
+  const fns = {
+    rotcalc: () => {
+      for (let i = 0; i < SINGLE_N; ++i) {
+        const o = 4 * i;
+        sink += Rotation.fromQuaternion([q[o], q[o + 1], q[o + 2], q[o + 3]]).toMatrix()[0][1];
+      }
+    },
+    three: () => {
+      for (let i = 0; i < SINGLE_N; ++i) {
+        const o = 4 * i;
+        sink += new Matrix4().makeRotationFromQuaternion(new Quaternion(q[o + 1], q[o + 2], q[o + 3], q[o])).toArray()[4];
+      }
+    },
+  };
+  const ns = measure(fns, SINGLE_N, Math.max(WARM, 5)); // until the JIT has optimised both
+  return { ...ns, sink };
+}
+const one = single();
+console.log(`\n=== one conversion, fresh objects (${SINGLE_N} times)`);
+console.log(`  Rotation.fromQuaternion(q).toMatrix()                      ${fmt(one.rotcalc)} ns`);
+console.log(`  new Matrix4().makeRotationFromQuaternion(new Quaternion()).toArray()  ${fmt(one.three)} ns`);
+console.log(`  ratio rotcalc / three.js: ${(one.rotcalc / one.three).toFixed(2)}`);
 
 const results = {}; // results[n][task][contestant] = ns
 for (const n of SIZES) {
@@ -483,33 +513,6 @@ function breakdown() {
 const parts = await breakdown();
 console.log(`\n=== where RotationArray's time goes: core kernels on data already in the WASM heap (2048 rotations, median)`);
 for (const [name, ns] of Object.entries(parts)) console.log(`  ${pad(name, 58)}${lpad(fmt(ns, 2), 8)} ns per rotation`);
-
-// One conversion through the facade versus three.js with fresh objects.
-function single() {
-  const { q } = inputs(SINGLE_N, 777);
-  let sink = 0;
-  const fns = {
-    rotcalc: () => {
-      for (let i = 0; i < SINGLE_N; ++i) {
-        const o = 4 * i;
-        sink += Rotation.fromQuaternion([q[o], q[o + 1], q[o + 2], q[o + 3]]).toMatrix()[0][1];
-      }
-    },
-    three: () => {
-      for (let i = 0; i < SINGLE_N; ++i) {
-        const o = 4 * i;
-        sink += new Matrix4().makeRotationFromQuaternion(new Quaternion(q[o + 1], q[o + 2], q[o + 3], q[o])).toArray()[4];
-      }
-    },
-  };
-  const ns = measure(fns, SINGLE_N);
-  return { ...ns, sink };
-}
-const one = single();
-console.log(`\n=== one conversion, fresh objects (${SINGLE_N} times)`);
-console.log(`  Rotation.fromQuaternion(q).toMatrix()                      ${fmt(one.rotcalc)} ns`);
-console.log(`  new Matrix4().makeRotationFromQuaternion(new Quaternion()).toArray()  ${fmt(one.three)} ns`);
-console.log(`  ratio rotcalc / three.js: ${(one.rotcalc / one.three).toFixed(2)}`);
 
 // 10^7 rotations through each kind of call: the heap must not grow.
 function heapCheck() {
