@@ -16,8 +16,6 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-# Eigen is header-only. Under emcmake the toolchain confines find_package to
-# its sysroot, so point at Debian's headers directly there.
 option(ROTCALC_BENCH "Build the native benchmark harness with -O3 -march=native" OFF)
 if(ROTCALC_BENCH AND NOT EMSCRIPTEN)
   # GCC 12 warns falsely inside its own AVX-512 intrinsics used by Eigen.
@@ -25,6 +23,8 @@ if(ROTCALC_BENCH AND NOT EMSCRIPTEN)
   add_link_options(-O3 -march=native)  # link-time optimisation compiles again
 endif()
 
+# Eigen is header-only. Under emcmake the toolchain confines find_package to
+# its sysroot, so point at Debian's headers directly there.
 if(EMSCRIPTEN)
   add_library(eigen INTERFACE)
   target_include_directories(eigen SYSTEM INTERFACE /usr/include/eigen3)
@@ -34,10 +34,11 @@ else()
   set(EIGEN_TARGET Eigen3::Eigen)
 endif()
 
-# Cross-file inlining in Release builds: the flat kernels of batch.cpp call
-# small per-element functions of other files (rotate, normalize, canonical);
-# as real calls, passing structs through memory, they measured 6x slower
-# (applying a quaternion: 12.5 vs 2.1 ns natively).
+# Link-time optimisation in Release builds: the flat kernels of batch.cpp
+# call per-element functions of other files (quaternion_from_matrix,
+# euler_from_quaternion, ...) once per element; LTO inlines them across
+# files (natively, quaternions to matrices went from 16 to 9 ns) and made
+# the .wasm a fifth smaller. The smallest ones are inline in their headers.
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND EMSCRIPTEN)
   # Debian's Emscripten 3.1.6 ships no LTO builds of its system libraries
   # (linking with -flto fails on its frozen cache), so compile our code to
