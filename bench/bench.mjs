@@ -339,13 +339,13 @@ function median(values) {
 }
 
 /** Median ns per element of each function, runs interleaved. */
-function measure(fns, n, warm = WARM) {
+function measure(fns, n, warm = WARM, collect = true) {
   const names = Object.keys(fns);
   for (const name of names) for (let w = 0; w < warm; ++w) fns[name]();
   const times = Object.fromEntries(names.map((k) => [k, []]));
   for (let r = 0; r < REPS; ++r) {
     for (const name of names) {
-      gc();
+      if (collect) gc();
       const t0 = performance.now();
       fns[name]();
       times[name].push(((performance.now() - t0) * 1e6) / n);
@@ -409,14 +409,19 @@ function single() {
       }
     },
   };
-  const ns = measure(fns, SINGLE_N, Math.max(WARM, 5)); // until the JIT has optimised both
-  return { ...ns, sink };
+  // Without a forced collection before each run: after one, V8 starts
+  // again from a small young generation, and these allocation-heavy loops
+  // (both allocate every object afresh) measured up to twice as slow.
+  const ns = measure(fns, SINGLE_N, Math.max(WARM, 5), false); // warm: until the JIT has optimised both
+  const forced = measure(fns, SINGLE_N, 1, true);
+  return { ...ns, forced, sink };
 }
 const one = single();
 console.log(`\n=== one conversion, fresh objects (${SINGLE_N} times)`);
 console.log(`  Rotation.fromQuaternion(q).toMatrix()                      ${fmt(one.rotcalc)} ns`);
 console.log(`  new Matrix4().makeRotationFromQuaternion(new Quaternion()).toArray()  ${fmt(one.three)} ns`);
-console.log(`  ratio rotcalc / three.js: ${(one.rotcalc / one.three).toFixed(2)}`);
+console.log(`  ratio rotcalc / three.js: ${(one.rotcalc / one.three).toFixed(2)}` +
+  ` (with gc() forced before each run: ${fmt(one.forced.rotcalc)} / ${fmt(one.forced.three)} ns = ${(one.forced.rotcalc / one.forced.three).toFixed(2)})`);
 
 const results = {}; // results[n][task][contestant] = ns
 for (const n of SIZES) {

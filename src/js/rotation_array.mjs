@@ -207,7 +207,7 @@ export class RotationArray {
       throw new TypeError('new RotationArray(): use RotationArray.fromQuaternions() or another from*() constructor');
     }
     this.#q = q;
-    Object.freeze(this);
+    Object.preventExtensions(this); // frozen: no own properties (see Rotation)
   }
 
   /** A Rotation or RotationArray operand as { data, length }. */
