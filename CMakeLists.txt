@@ -1,6 +1,9 @@
 # One core, two builds.
 #   native (g++):       the core library, its GoogleTest suite (ctest), run under
 #                       AddressSanitizer and UBSan when ROTCALC_SANITIZE is on.
+#                       With ROTCALC_BENCH (scripts/bench: build/bench, Release,
+#                       no tests, no sanitizers) the core is compiled with
+#                       -O3 -march=native and bench/native_bench.cpp is built.
 #   Emscripten (emcmake): the same core plus src/bindings into dist/rotcalc_wasm.mjs,
 #                       a single-file ES module (the .wasm is embedded).
 cmake_minimum_required(VERSION 3.20)
@@ -13,6 +16,13 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+option(ROTCALC_BENCH "Build the native benchmark harness with -O3 -march=native" OFF)
+if(ROTCALC_BENCH AND NOT EMSCRIPTEN)
+  # GCC 12 warns falsely inside its own AVX-512 intrinsics used by Eigen.
+  add_compile_options(-O3 -march=native -Wno-maybe-uninitialized)
+  add_link_options(-O3 -march=native)  # link-time optimisation compiles again
+endif()
+
 # Eigen is header-only. Under emcmake the toolchain confines find_package to
 # its sysroot, so point at Debian's headers directly there.
 if(EMSCRIPTEN)
@@ -22,6 +32,26 @@ if(EMSCRIPTEN)
 else()
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
   set(EIGEN_TARGET Eigen3::Eigen)
+endif()
+
+# Link-time optimisation in Release builds: the flat kernels of batch.cpp
+# call per-element functions of other files (quaternion_from_matrix,
+# euler_from_quaternion, ...) once per element; LTO inlines them across
+# files (natively, quaternions to matrices went from 16 to 9 ns) and made
+# the .wasm a fifth smaller. The smallest ones are inline in their headers.
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND EMSCRIPTEN)
+  # Debian's Emscripten 3.1.6 ships no LTO builds of its system libraries
+  # (linking with -flto fails on its frozen cache), so compile our code to
+  # bitcode and let wasm-ld optimise it at link time against the plain ones.
+  add_compile_options(-flto)
+elseif(CMAKE_BUILD_TYPE STREQUAL "Release")
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT ROTCALC_LTO OUTPUT lto_error LANGUAGES CXX)
+  if(ROTCALC_LTO)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  else()
+    message(STATUS "rotcalc: no link-time optimisation: ${lto_error}")
+  endif()
 endif()
 
 add_library(rotcalc_core STATIC
@@ -89,7 +119,8 @@ else()
       tests/native/test_align.cpp
       tests/native/test_random.cpp
       tests/native/test_lie.cpp
-      tests/native/test_regressions.cpp)
+      tests/native/test_regressions.cpp
+      tests/native/test_atan2.cpp)
     target_link_libraries(rotcalc_native_tests PRIVATE rotcalc_core GTest::gtest_main)
     if(ROTCALC_SANITIZE)
       foreach(t rotcalc_core rotcalc_native_tests)
@@ -101,5 +132,9 @@ else()
     # One ctest entry for the whole binary: each discovered test would pay the
     # sanitizer start-up again (700+ processes, ~45 s on 2 cores).
     add_test(NAME rotcalc_native_tests COMMAND rotcalc_native_tests --gtest_brief=1)
+  endif()
+  if(ROTCALC_BENCH)
+    add_executable(rotcalc_bench_native bench/native_bench.cpp)
+    target_link_libraries(rotcalc_bench_native PRIVATE rotcalc_core)
   endif()
 endif()

@@ -32,6 +32,16 @@ void store3(const Vector3& v, double* p) {
   p[1] = v.y();
   p[2] = v.z();
 }
+// Output angles are computed in radians; other units (scale = pi/180 for
+// degrees) divide afterwards, in a pass of their own, so radians pay for no
+// divisions (x / 1 == x; a division per angle measured ~2 ns in WASM).
+// The first `count` of every `stride` doubles are angles.
+void to_units(double* out, std::size_t n, std::size_t stride, std::size_t count, double scale) {
+  if (scale == 1.0) return;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < count; ++k) out[stride * i + k] /= scale;
+}
+
 BatchResult fail(Status s, std::size_t i, double d0 = 0.0, double d1 = 0.0) {
   BatchResult r;
   r.status = s;
@@ -133,23 +143,25 @@ void to_matrices(const double* q, std::size_t n, double* out) {
 void to_angle_axis(const double* q, std::size_t n, double scale, double* out) {
   for (std::size_t i = 0; i < n; ++i) {
     const AngleAxis a = angle_axis_from_quaternion(load(q + 4 * i));
-    out[4 * i] = a.angle / scale;
+    out[4 * i] = a.angle;
     store3(a.axis, out + 4 * i + 1);
   }
+  to_units(out, n, 4, 1, scale);
 }
 
 void to_rotation_vectors(const double* q, std::size_t n, double scale, double* out) {
-  for (std::size_t i = 0; i < n; ++i)
-    store3(rotation_vector_from_quaternion(load(q + 4 * i)) / scale, out + 3 * i);
+  for (std::size_t i = 0; i < n; ++i) store3(rotation_vector_from_quaternion(load(q + 4 * i)), out + 3 * i);
+  to_units(out, n, 3, 3, scale);
 }
 
 void to_euler(const EulerSequence& seq, const double* q, std::size_t n, double scale, double* out,
               double* gimbal_lock) {
   for (std::size_t i = 0; i < n; ++i) {
     const EulerAngles e = euler_from_quaternion(seq, load(q + 4 * i));
-    store3(e.angles / scale, out + 3 * i);
+    store3(e.angles, out + 3 * i);
     if (gimbal_lock) gimbal_lock[i] = e.gimbal_lock ? 1.0 : 0.0;
   }
+  to_units(out, n, 3, 3, scale);
 }
 
 void to_angle_axis_pairs(const double* q, std::size_t n, double scale, double* out) {
@@ -280,6 +292,7 @@ MeanSums load_mean(const double* p) {
   MeanSums m;
   m.scale = p[0];
   for (int k = 0; k < 10; ++k) m.m[k] = p[1 + k];
+  for (int k = 0; k < 10; ++k) m.c[k] = p[11 + k];
   return m;
 }
 
@@ -309,6 +322,7 @@ BatchResult mean_accumulate(const double* q, const double* weights, std::size_t 
   }
   sums[0] = m.scale;
   for (int k = 0; k < 10; ++k) sums[1 + k] = m.m[k];
+  for (int k = 0; k < 10; ++k) sums[11 + k] = m.c[k];
   return r;
 }
 
@@ -432,6 +446,20 @@ BatchResult jacobians(JacobianKind kind, const double* e, std::size_t n, double*
     const Status s = jacobian(kind, load3(e + 3 * i), J);
     if (s != Status::ok) return fail(s, i);
     Eigen::Map<RowMajor3>(out + 9 * i) = J;
+  }
+  return {};
+}
+
+BatchResult apply_checked(const double* q, std::size_t q_stride, const double* v,
+                          std::size_t v_stride, std::size_t n, double* out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* p = v + v_stride * i;
+    // x - x is 0 for a finite x and NaN otherwise (no overflow, unlike x + y + z).
+    if (!((p[0] - p[0]) + (p[1] - p[1]) + (p[2] - p[2]) == 0.0)) {
+      const int k = !std::isfinite(p[0]) ? 0 : !std::isfinite(p[1]) ? 1 : 2;
+      return fail(Status::non_finite, i, k);
+    }
+    store3(rotate(load(q + q_stride * i), load3(p)), out + 3 * i);
   }
   return {};
 }

@@ -6,6 +6,7 @@
 // src/bindings, and read back as plain numbers. No formula lives in JS.
 import createRotcalcModule from '../../dist/rotcalc_wasm.mjs';
 import { check, describe, parseSequence, readOptions } from './validate.mjs';
+import { RotationArray, connect } from './rotation_array.mjs';
 
 export const version = '0.1.0';
 
@@ -22,12 +23,29 @@ const Status = Object.freeze({
 });
 
 const DEG = Math.PI / 180;
+// Shared, frozen defaults: readOptions returns them as they are when no
+// options are given, so a call allocates nothing for them.
+const ORDER_DEFAULT = Object.freeze({ scalarFirst: true });
+const DEGREES_DEFAULT = Object.freeze({ degrees: false });
 const KINDS = ['identity', 'half-turn', 'general'];
 
-/** The loaded module: its exported functions and the scratch buffer. */
+// The functions of src/bindings/bindings.cpp.
+const BINDINGS = [
+  'from_quaternions', 'from_matrices', 'from_angle_axis', 'from_rotation_vectors', 'from_euler',
+  'to_quaternions', 'to_matrices', 'to_angle_axis', 'to_angle_axis_pairs', 'to_rotation_vectors', 'to_euler',
+  'check_matrices', 'multiply', 'inverse', 'apply', 'angle_between', 'magnitudes', 'apply_checked',
+  'slerp', 'mean_accumulate', 'mean_finish',
+];
+
+/**
+ * The loaded module: its exported functions and the scratch buffer. The
+ * functions are copied onto this object: a property lookup on Emscripten's
+ * module object cost more than a third of a single-value call (measured).
+ */
 class Core {
   constructor(module) {
     this.module = module;
+    for (const name of BINDINGS) this[name] = module[name];
     this.scratch = module.scratch_address(); // bytes
     this.capacity = module.scratch_doubles();
     this.inAddress = this.scratch;
@@ -35,10 +53,15 @@ class Core {
     this.inIndex = this.inAddress / 8;
     this.outIndex = this.outAddress / 8;
     this.half = this.capacity / 2; // doubles in each half
+    this.view = module.HEAPF64;
   }
-  /** HEAPF64 is replaced when memory grows; always read the current view. */
+  /**
+   * HEAPF64. When memory grows, the module replaces it and the old view is
+   * detached (length 0): then read the new one.
+   */
   get heap() {
-    return this.module.HEAPF64;
+    const h = this.view;
+    return h.length !== 0 ? h : (this.view = this.module.HEAPF64);
   }
   errorIndex() {
     return this.module.error_index();
@@ -53,14 +76,14 @@ let loading = null;
 
 /**
  * Load the WASM module once; later calls return the same promise.
- * @returns {Promise<{ Rotation: typeof Rotation, so3: typeof so3, version: string }>}
+ * @returns {Promise<{ Rotation: typeof Rotation, RotationArray: typeof RotationArray, so3: typeof so3, version: string }>}
  */
 export function init() {
   if (!loading) {
     loading = createRotcalcModule().then(
       (module) => {
         core = new Core(module);
-        return Object.freeze({ Rotation, so3, version });
+        return Object.freeze({ Rotation, RotationArray, so3, version });
       },
       (error) => {
         loading = null; // let a later call try again
@@ -176,6 +199,25 @@ export class Rotation {
   #y;
   #z;
 
+  // The package-internal ways in, for RotationArray (src/js/rotation_array.mjs):
+  // a Rotation from a canonical unit quaternion, and a Rotation's quaternion
+  // copied into an array. Not reachable from outside the package.
+  static {
+    connect({
+      core: () => core,
+      Status,
+      coreError,
+      Rotation,
+      fromCanonical: (w, x, y, z) => new Rotation(token, w, x, y, z),
+      quaternionOf: (r, array, offset) => {
+        array[offset] = r.#w;
+        array[offset + 1] = r.#x;
+        array[offset + 2] = r.#y;
+        array[offset + 3] = r.#z;
+      },
+    });
+  }
+
   /** @private Use the static constructors. */
   constructor(key, w, x, y, z) {
     if (key !== token) {
@@ -185,7 +227,10 @@ export class Rotation {
     this.#x = x;
     this.#y = y;
     this.#z = z;
-    Object.freeze(this);
+    // Frozen: with no own properties (the state is in private fields),
+    // preventExtensions is all that freezing does, and it measured 14 ns
+    // cheaper per Rotation than Object.freeze (Object.isFrozen is true).
+    Object.preventExtensions(this);
   }
 
   /** Write this quaternion into the heap at `index` (doubles). */
@@ -205,10 +250,10 @@ export class Rotation {
   static fromQuaternion(q, options) {
     const where = 'Rotation.fromQuaternion';
     requireCore(where);
-    const { scalarFirst } = readOptions(where, options, { scalarFirst: true });
+    const { scalarFirst } = readOptions(where, options, ORDER_DEFAULT);
     const values = check.vector(where, 'q', q, 4);
     write(core.inIndex, values);
-    const s = core.module.from_quaternions(core.inAddress, 1, scalarFirst, core.outAddress);
+    const s = core.from_quaternions(core.inAddress, 1, scalarFirst, core.outAddress);
     if (s !== Status.ok) throw coreError(where, 'q', s, q);
     return readQuaternion();
   }
@@ -223,7 +268,7 @@ export class Rotation {
     check.nonNegative(where, 'options.tolerance', tolerance);
     const values = check.matrix(where, 'm', m);
     write(core.inIndex, values);
-    const s = core.module.from_matrices(core.inAddress, 1, tolerance, orthonormalize, core.outAddress, 0);
+    const s = core.from_matrices(core.inAddress, 1, tolerance, orthonormalize, core.outAddress, 0);
     if (s !== Status.ok) {
       throw coreError(where, 'm', s, m, [core.errorDetail(0), core.errorDetail(1), tolerance]);
     }
@@ -233,11 +278,11 @@ export class Rotation {
   static fromAngleAxis(angle, axis, options) {
     const where = 'Rotation.fromAngleAxis';
     requireCore(where);
-    const { degrees } = readOptions(where, options, { degrees: false });
+    const { degrees } = readOptions(where, options, DEGREES_DEFAULT);
     check.scalar(where, 'angle', angle);
     const v = check.vector(where, 'axis', axis, 3);
     write(core.inIndex, [angle, v[0], v[1], v[2]]);
-    const s = core.module.from_angle_axis(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
+    const s = core.from_angle_axis(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
     if (s !== Status.ok) throw coreError(where, 'axis', s, axis);
     return readQuaternion();
   }
@@ -245,9 +290,9 @@ export class Rotation {
   static fromRotationVector(e, options) {
     const where = 'Rotation.fromRotationVector';
     requireCore(where);
-    const { degrees } = readOptions(where, options, { degrees: false });
+    const { degrees } = readOptions(where, options, DEGREES_DEFAULT);
     write(core.inIndex, check.vector(where, 'e', e, 3));
-    const s = core.module.from_rotation_vectors(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
+    const s = core.from_rotation_vectors(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
     if (s === Status.non_finite) {
       throw new RangeError(`${where}: the length of e overflows a double: ${describe(e)}`);
     }
@@ -258,10 +303,10 @@ export class Rotation {
   static fromEuler(seq, angles, options) {
     const where = 'Rotation.fromEuler';
     requireCore(where);
-    const { degrees } = readOptions(where, options, { degrees: false });
+    const { degrees } = readOptions(where, options, DEGREES_DEFAULT);
     const { axes, intrinsic } = parseSequence(where, seq);
     write(core.inIndex, check.vector(where, 'angles', angles, 3));
-    const s = core.module.from_euler(axes[0], axes[1], axes[2], intrinsic, core.inAddress, 1,
+    const s = core.from_euler(axes[0], axes[1], axes[2], intrinsic, core.inAddress, 1,
       degrees ? DEG : 1, core.outAddress);
     if (s !== Status.ok) throw coreError(where, 'angles', s, angles);
     return readQuaternion();
@@ -446,14 +491,14 @@ export class Rotation {
 
   /** [w, x, y, z] (or [x, y, z, w] with scalarFirst: false), canonical sign. */
   toQuaternion(options) {
-    const { scalarFirst } = readOptions('Rotation.toQuaternion', options, { scalarFirst: true });
+    const { scalarFirst } = readOptions('Rotation.toQuaternion', options, ORDER_DEFAULT);
     return scalarFirst ? [this.#w, this.#x, this.#y, this.#z] : [this.#x, this.#y, this.#z, this.#w];
   }
 
   /** [[r00, r01, r02], [r10, r11, r12], [r20, r21, r22]]: R v rotates column vectors v. */
   toMatrix() {
     this.#store(core.inIndex);
-    core.module.to_matrices(core.inAddress, 1, core.outAddress);
+    core.to_matrices(core.inAddress, 1, core.outAddress);
     const h = core.heap;
     const o = core.outIndex;
     return [
@@ -465,9 +510,9 @@ export class Rotation {
 
   /** { angle, axis } with angle in [0, pi] (or [0, 180]); the identity gives axis [1, 0, 0]. */
   toAngleAxis(options) {
-    const { degrees } = readOptions('Rotation.toAngleAxis', options, { degrees: false });
+    const { degrees } = readOptions('Rotation.toAngleAxis', options, DEGREES_DEFAULT);
     this.#store(core.inIndex);
-    core.module.to_angle_axis(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
+    core.to_angle_axis(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
     const h = core.heap;
     const o = core.outIndex;
     return { angle: h[o], axis: [h[o + 1], h[o + 2], h[o + 3]] };
@@ -479,9 +524,9 @@ export class Rotation {
    * 'half-turn' [pi, v] and [pi, -v]; 'identity' [0, any axis] (one shown).
    */
   angleAxisPairs(options) {
-    const { degrees } = readOptions('Rotation.angleAxisPairs', options, { degrees: false });
+    const { degrees } = readOptions('Rotation.angleAxisPairs', options, DEGREES_DEFAULT);
     this.#store(core.inIndex);
-    core.module.to_angle_axis_pairs(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
+    core.to_angle_axis_pairs(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
     const h = core.heap;
     const o = core.outIndex;
     const pairs = [];
@@ -494,9 +539,9 @@ export class Rotation {
 
   /** The Euler vector theta * v, norm in [0, pi]. */
   toRotationVector(options) {
-    const { degrees } = readOptions('Rotation.toRotationVector', options, { degrees: false });
+    const { degrees } = readOptions('Rotation.toRotationVector', options, DEGREES_DEFAULT);
     this.#store(core.inIndex);
-    core.module.to_rotation_vectors(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
+    core.to_rotation_vectors(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
     const h = core.heap;
     const o = core.outIndex;
     return [h[o], h[o + 1], h[o + 2]];
@@ -547,7 +592,7 @@ export class Rotation {
 
   inverse() {
     this.#store(core.inIndex);
-    core.module.inverse(core.inAddress, 1, core.outAddress);
+    core.inverse(core.inAddress, 1, core.outAddress);
     return readQuaternion();
   }
 
@@ -556,7 +601,7 @@ export class Rotation {
     check.rotation('Rotation.multiply', 'other', other, Rotation);
     this.#store(core.inIndex);
     other.#store(core.inIndex + 4);
-    core.module.multiply(core.inAddress, 4, core.inAddress + 32, 4, 1, core.outAddress);
+    core.multiply(core.inAddress, 4, core.inAddress + 32, 4, 1, core.outAddress);
     return readQuaternion();
   }
 
@@ -638,10 +683,10 @@ export class Rotation {
   angleTo(other, options) {
     const where = 'Rotation.angleTo';
     check.rotation(where, 'other', other, Rotation);
-    const { degrees } = readOptions(where, options, { degrees: false });
+    const { degrees } = readOptions(where, options, DEGREES_DEFAULT);
     this.#store(core.inIndex);
     other.#store(core.inIndex + 4);
-    core.module.angle_between(core.inAddress, 4, core.inAddress + 32, 4, 1, degrees ? DEG : 1,
+    core.angle_between(core.inAddress, 4, core.inAddress + 32, 4, 1, degrees ? DEG : 1,
       core.outAddress);
     return core.heap[core.outIndex];
   }
@@ -740,3 +785,4 @@ export const so3 = Object.freeze({
     return jacobian('so3.rightJacobianInverse', JACOBIAN.rightInverse, e);
   },
 });
+export { RotationArray };
