@@ -301,7 +301,13 @@ const TASKS = [
   {
     id: 'slerp', title: `8. slerp of N pairs at t = ${T}`, width: 4, check: asMatrices.quaternions,
     RotationArray: ({ q, q2 }, out) => RotationArray.fromQuaternions(q).slerp(RotationArray.fromQuaternions(q2), T).toQuaternions(out),
-    Rotation: null, // no single-value slerp on this branch (issue 5 adds one)
+    Rotation: ({ q, q2 }, out) => {
+      for (let i = 0, n = q.length / 4; i < n; ++i) {
+        const a = Rotation.fromQuaternion(fill(p4, q, 4 * i));
+        const s = a.slerp(Rotation.fromQuaternion(fill(p4, q2, 4 * i)), T).toQuaternion();
+        out[4 * i] = s[0]; out[4 * i + 1] = s[1]; out[4 * i + 2] = s[2]; out[4 * i + 3] = s[3];
+      }
+    },
     three: ({ q, q2 }, out) => {
       for (let i = 0, n = q.length / 4; i < n; ++i) {
         const o = 4 * i;
