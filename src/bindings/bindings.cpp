@@ -156,6 +156,9 @@ int log_map(Address m, std::size_t n, double tolerance, Address o) {
 int jacobians(int kind, Address e, std::size_t n, Address o) {
   return report(rotcalc::jacobians(static_cast<rotcalc::JacobianKind>(kind & 3), in(e), n, out(o)));
 }
+int apply_checked(Address q, std::size_t qs, Address v, std::size_t vs, std::size_t n, Address o) {
+  return report(rotcalc::apply_checked(in(q), qs, in(v), vs, n, out(o)));
+}
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(rotcalc) {
@@ -206,4 +209,5 @@ EMSCRIPTEN_BINDINGS(rotcalc) {
   function("exp_map", &exp_map);
   function("log_map", &log_map);
   function("jacobians", &jacobians);
+  function("apply_checked", &apply_checked);
 }

@@ -79,11 +79,12 @@ BatchResult slerp(const double* a, std::size_t a_stride, const double* b, std::s
                   const double* t, std::size_t t_stride, std::size_t n, double* out);
 
 // The chordal mean (mean.hpp) over any number of calls: `sums` holds
-// mean_sums_size doubles [scale, M's upper triangle (10)], all 0 to start.
+// mean_sums_size doubles [scale, M's upper triangle (10), its Kahan
+// compensations (10)], all 0 to start.
 // weights may be null (all 1). Status::non_finite / ::bad_argument (w < 0)
 // at the first bad weight; mean_finish: Status::zero_norm without any
 // positive weight.
-constexpr std::size_t mean_sums_size = 11;
+constexpr std::size_t mean_sums_size = 21;
 BatchResult mean_accumulate(const double* q, const double* weights, std::size_t n, double* sums);
 BatchResult mean_finish(const double* sums, double* q);
 
@@ -125,5 +126,13 @@ BatchResult exp_map(const double* e, std::size_t n, double* out);
 // Errors as from_matrices (detail: ||M^T M - I||_F and det M).
 BatchResult log_map(const double* m, std::size_t n, double tolerance, double* out);
 BatchResult jacobians(JacobianKind kind, const double* e, std::size_t n, double* out);
+
+// apply() for vectors straight from a user: each vector is checked as it is
+// read (a separate pass over them cost as much as the rotation itself). A NaN
+// or an infinity stops with Status::non_finite at the vector's index and
+// detail[0] = the position (0, 1, 2) within it; outputs before the index are
+// written, the rest untouched.
+BatchResult apply_checked(const double* q, std::size_t q_stride, const double* v,
+                          std::size_t v_stride, std::size_t n, double* out);
 
 }  // namespace rotcalc
