@@ -9,6 +9,8 @@ async function main(): Promise<void> {
   const q: Quaternion = r.toQuaternion();
   const v: string = rotcalc.version + lib.version;
   const lie: SO3 = lib.so3;
+  const many: Float64Array = lib.RotationArray.fromQuaternions([1, 0, 0, 0]).toMatrices();
+  console.log(many);
   const H: Matrix3 = lie.hat([1, 2, 3]);
   console.log(q, v, H);
   // @ts-expect-error a string is not a quaternion
