@@ -453,8 +453,12 @@ function* rowsOf(fields, rotations) {
   for (let i = 0; i < rotations.length; ++i) {
     const r = columns.every((c) => c) ? null : rotations.at(i);
     yield fields.map((f, k) => {
+      const column = columns[k];
+      if (!column) return f.row(r);
       const width = f.columns.length;
-      return columns[k] ? Array.from(columns[k].subarray(i * width, (i + 1) * width)) : f.row(r);
+      const group = new Array(width);
+      for (let j = 0; j < width; ++j) group[j] = column[i * width + j];
+      return group;
     });
   }
 }
@@ -481,7 +485,17 @@ function printer(fields, flags, single) {
   });
   if (format === 'csv') {
     const fmt = numberFormat(flags.precisionValue);
-    return rowPrinter((groups) => `${groups.flat().map((x) => (x === null ? '' : fmt(x))).join(',')}\n`);
+    return rowPrinter((groups) => {
+      let line = '';
+      let first = true;
+      for (const group of groups) {
+        for (const x of group) {
+          line += `${first ? '' : ','}${x === null ? '' : fmt(x)}`;
+          first = false;
+        }
+      }
+      return `${line}\n`;
+    });
   }
   const fmt = numberFormat(flags.precisionValue ?? 10);
   if (!single || flags.header) {
