@@ -30,7 +30,8 @@ add_library(rotcalc_core STATIC
   src/core/angle_axis.cpp
   src/core/rotation_vector.cpp
   src/core/euler.cpp
-  src/core/batch.cpp)
+  src/core/batch.cpp
+  src/core/explain.cpp)
 target_include_directories(rotcalc_core PUBLIC src)
 target_link_libraries(rotcalc_core PUBLIC ${EIGEN_TARGET})
 # No heap in Eigen's fixed-size paths; make any accidental dynamic use loud.
@@ -66,7 +67,8 @@ else()
       tests/native/test_quaternion.cpp
       tests/native/test_chapter.cpp
       tests/native/test_euler.cpp
-      tests/native/test_batch.cpp)
+      tests/native/test_batch.cpp
+      tests/native/test_explain.cpp)
     target_link_libraries(rotcalc_native_tests PRIVATE rotcalc_core GTest::gtest_main)
     if(ROTCALC_SANITIZE)
       foreach(t rotcalc_core rotcalc_native_tests)

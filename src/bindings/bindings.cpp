@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "core/batch.hpp"
+#include "core/explain.hpp"
 
 namespace {
 using Address = std::uintptr_t;
@@ -113,4 +114,18 @@ EMSCRIPTEN_BINDINGS(rotcalc) {
   function("inverse", &inverse);
   function("apply", &apply);
   function("angle_between", &angle_between);
+
+  // The page's explain view, raw quaternion norms, gimbal-lock families
+  // (core/explain.hpp).
+  function("explain_rotations", +[](Address q, std::size_t n, double scale, Address o) {
+    rotcalc::explain_rotations(in(q), n, scale, out(o));
+  });
+  function("explanation_doubles", +[]() { return rotcalc::explanation_doubles; });
+  function("quaternion_norms", +[](Address q, std::size_t n, Address o) {
+    rotcalc::quaternion_norms(in(q), n, out(o));
+  });
+  function("euler_families", +[](int a0, int a1, int a2, bool intrinsic, Address q, std::size_t n,
+                                 double scale, Address o) {
+    rotcalc::euler_families(sequence(a0, a1, a2, intrinsic), in(q), n, scale, out(o));
+  });
 }

@@ -50,6 +50,63 @@ export interface EulerAngles {
   gimbalLock: boolean;
 }
 
+export interface MatrixInspection {
+  /** ||M^T M - I||_F. */
+  orthogonalityError: number;
+  /** det M: 1 for a rotation, negative for a reflection. */
+  determinant: number;
+}
+
+/** The chapter's steps (sections 1.1.2 and 1.2) with one rotation's numbers. */
+export interface RotationExplanation {
+  /** R. */
+  matrix: Matrix3;
+  /** trace R = 1 + 2 cos(theta). */
+  trace: number;
+  /** (trace R - 1) / 2, eq. 1.40 (shown; the angle is computed by a robust route). */
+  cosFromTrace: number;
+  /** R - R^T = 2 sin(theta) [v]x, eq. 1.35. */
+  antisymmetric: Matrix3;
+  /** sin(theta) v = vee(R - R^T) / 2, eq. 1.38. */
+  sinAxis: Vector3;
+  /** |sin(theta)|. */
+  sinNorm: number;
+  /** (R + I) / 2, equal to v v^T at theta = pi (eq. 1.30). */
+  symmetricHalf: Matrix3;
+  /** Which branch applies. */
+  kind: AngleAxisKind;
+  /** theta in [0, pi] (or degrees). */
+  angle: number;
+  axis: Vector3;
+  cosAngle: number;
+  sinAngle: number;
+  /** [v]|| = v v^T. */
+  parallel: Matrix3;
+  /** [v]_|_ = I - v v^T. */
+  perpendicular: Matrix3;
+  /** [v]x. */
+  cross: Matrix3;
+  /** [v]|| + cos(theta) [v]_|_ + sin(theta) [v]x, eq. 1.18. */
+  rodrigues: Matrix3;
+  /** e = theta v (or degrees), eq. 1.42. */
+  rotationVector: Vector3;
+  /** [e]x, radians. */
+  rotationVectorHat: Matrix3;
+  /** exp([e]x), eq. 1.54. */
+  exponential: Matrix3;
+}
+
+/** At gimbal lock the rotation depends on angles[0] + coefficient * angles[2] only. */
+export interface EulerFamily {
+  gimbalLock: boolean;
+  fixed: 'sum' | 'difference';
+  coefficient: 1 | -1;
+  /** The fixed combination, in (-pi, pi] (or degrees). */
+  value: number;
+  /** The singular middle angle: 0 or pi (proper Euler), -pi/2 or pi/2 (Tait-Bryan). */
+  middle: number;
+}
+
 /** One rotation, immutable; holds its canonical unit quaternion. Nothing to free. */
 export declare class Rotation {
   private constructor();
@@ -61,6 +118,11 @@ export declare class Rotation {
   /** The Euler vector theta * v. */
   static fromRotationVector(e: NumberList, options?: DegreesOption): Rotation;
   static fromEuler(seq: EulerSequence, angles: NumberList, options?: DegreesOption): Rotation;
+
+  /** ||M^T M - I||_F and det M of any finite 3x3 matrix; never rejects. */
+  static inspectMatrix(m: MatrixInput): MatrixInspection;
+  /** |q| of four finite numbers before normalisation (either order). */
+  static inspectQuaternion(q: NumberList): { norm: number };
 
   /** Canonical sign: w > 0, or w == 0 and the first non-zero of x, y, z positive. */
   toQuaternion(options?: QuaternionOrderOption): Quaternion;
@@ -79,6 +141,10 @@ export declare class Rotation {
   angleTo(other: Rotation, options?: DegreesOption): number;
   /** angleTo(other) <= tolerance (radians, default 1e-12). */
   equals(other: Rotation, tolerance?: number): boolean;
+  /** The chapter's steps with this rotation's numbers (the page's explain view). */
+  explain(options?: DegreesOption): RotationExplanation;
+  /** The one-parameter family of Euler triples at gimbal lock. */
+  eulerFamily(seq: EulerSequence, options?: DegreesOption): EulerFamily;
   toJSON(): { quaternion: Quaternion };
   toString(): string;
 }

@@ -219,6 +219,33 @@ export class Rotation {
     return readQuaternion();
   }
 
+  /**
+   * How far a 3x3 matrix (nested rows or 9 numbers row-major) is from a
+   * rotation: { orthogonalityError: ||M^T M - I||_F, determinant: det M },
+   * the two numbers fromMatrix judges by. Any finite matrix is inspected;
+   * nothing is rejected for not being a rotation.
+   */
+  static inspectMatrix(m) {
+    const where = 'Rotation.inspectMatrix';
+    requireCore(where);
+    write(core.inIndex, check.matrix(where, 'm', m));
+    core.module.check_matrices(core.inAddress, 1, core.outAddress);
+    const h = core.heap;
+    return { orthogonalityError: h[core.outIndex], determinant: h[core.outIndex + 1] };
+  }
+
+  /**
+   * { norm: |q| } of four finite numbers as given (either order), before
+   * fromQuaternion normalises them; 0 for the zero quaternion.
+   */
+  static inspectQuaternion(q) {
+    const where = 'Rotation.inspectQuaternion';
+    requireCore(where);
+    write(core.inIndex, check.vector(where, 'q', q, 4));
+    core.module.quaternion_norms(core.inAddress, 1, core.outAddress);
+    return { norm: core.heap[core.outIndex] };
+  }
+
   /** [w, x, y, z] (or [x, y, z, w] with scalarFirst: false), canonical sign. */
   toQuaternion(options) {
     const { scalarFirst } = readOptions('Rotation.toQuaternion', options, { scalarFirst: true });
@@ -337,6 +364,68 @@ export class Rotation {
     check.rotation('Rotation.equals', 'other', other, Rotation);
     check.nonNegative('Rotation.equals', 'tolerance', tolerance);
     return this.angleTo(other) <= tolerance;
+  }
+
+  /**
+   * The chapter's steps for this rotation, with its numbers (the page's
+   * explain view; core/explain.hpp). Angles (angle, rotationVector) follow
+   * `degrees`; everything else is unitless or radians ([e]x, exp).
+   */
+  explain(options) {
+    const { degrees } = readOptions('Rotation.explain', options, { degrees: false });
+    this.#store(core.inIndex);
+    core.module.explain_rotations(core.inAddress, 1, degrees ? DEG : 1, core.outAddress);
+    const h = core.heap;
+    let o = core.outIndex;
+    const scalar = () => h[o++];
+    const vector = () => [scalar(), scalar(), scalar()];
+    const matrix = () => [vector(), vector(), vector()];
+    return {
+      matrix: matrix(), // R
+      trace: scalar(), // trace R = 1 + 2 cos(theta)
+      cosFromTrace: scalar(), // (trace R - 1) / 2, eq. 1.40
+      antisymmetric: matrix(), // R - R^T = 2 sin(theta) [v]x, eq. 1.35
+      sinAxis: vector(), // sin(theta) v = vee(R - R^T) / 2, eq. 1.38
+      sinNorm: scalar(), // |sin(theta)|
+      symmetricHalf: matrix(), // (R + I) / 2 = v v^T at theta = pi, eq. 1.30
+      kind: KINDS[scalar()], // the branch: 'identity' | 'half-turn' | 'general'
+      angle: scalar(), // theta in [0, pi] (robust route)
+      axis: vector(), // v
+      cosAngle: scalar(),
+      sinAngle: scalar(),
+      parallel: matrix(), // [v]|| = v v^T
+      perpendicular: matrix(), // [v]_|_ = I - v v^T
+      cross: matrix(), // [v]x
+      rodrigues: matrix(), // [v]|| + cos(theta) [v]_|_ + sin(theta) [v]x, eq. 1.18
+      rotationVector: vector(), // e = theta v, eq. 1.42
+      rotationVectorHat: matrix(), // [e]x (radians)
+      exponential: matrix(), // exp([e]x), eq. 1.54
+    };
+  }
+
+  /**
+   * The one-parameter family of Euler triples at gimbal lock: the rotation
+   * depends on angles[0] + coefficient * angles[2] only, which equals `value`
+   * (in (-pi, pi]); `middle` is the singular middle angle. Outside the lock
+   * (gimbalLock false) the numbers describe the nearer singular value.
+   */
+  eulerFamily(seq, options) {
+    const where = 'Rotation.eulerFamily';
+    const { degrees } = readOptions(where, options, { degrees: false });
+    const { axes, intrinsic } = parseSequence(where, seq);
+    this.#store(core.inIndex);
+    core.module.euler_families(axes[0], axes[1], axes[2], intrinsic, core.inAddress, 1,
+      degrees ? DEG : 1, core.outAddress);
+    const h = core.heap;
+    const o = core.outIndex;
+    const coefficient = h[o + 1];
+    return {
+      gimbalLock: h[o] === 1,
+      fixed: coefficient > 0 ? 'sum' : 'difference',
+      coefficient,
+      value: h[o + 2],
+      middle: h[o + 3],
+    };
   }
 
   toJSON() {

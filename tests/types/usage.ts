@@ -1,6 +1,6 @@
 // Type-checked (never run) by tests/node/types.test.mjs: touches every public
 // name of index.d.ts; the @ts-expect-error lines must fail to type-check.
-import { init, version, Rotation, type AngleAxisPairs, type EulerAngles, type Matrix3 } from 'rotcalc';
+import { init, version, Rotation, type AngleAxisPairs, type EulerAngles, type EulerFamily, type Matrix3, type MatrixInspection, type RotationExplanation } from 'rotcalc';
 
 async function main(): Promise<void> {
   const lib = await init();
@@ -27,6 +27,15 @@ async function main(): Promise<void> {
   const angle: number = a.angleTo(b, { degrees: true });
   const same: boolean = a.equals(b, 1e-9) && a.equals(b);
   const json = a.toJSON().quaternion;
+  const inspected: MatrixInspection = R.inspectMatrix([1, 0, 0, 0, 1, 0, 0, 0, -1]);
+  const det: number = inspected.determinant + inspected.orthogonalityError;
+  const qn: number = R.inspectQuaternion([2, 0, 0, 0]).norm;
+  const ex: RotationExplanation = a.explain({ degrees: true });
+  const branch: 'identity' | 'half-turn' | 'general' = ex.kind;
+  const parts: Matrix3[] = [ex.parallel, ex.perpendicular, ex.cross, ex.rodrigues, ex.exponential];
+  const fam: EulerFamily = a.eulerFamily('ZYX', { degrees: true });
+  const fixed: 'sum' | 'difference' = fam.fixed;
+  console.log(det, qn, branch, parts, fixed, ex.trace, ex.sinAxis, fam.value);
   console.log(v, q, m, aa, kind, rv, lock, moved, angle, same, json, a.toString());
 
   // @ts-expect-error a string is not a quaternion
@@ -37,5 +46,7 @@ async function main(): Promise<void> {
   new Rotation();
   // @ts-expect-error multiply takes a Rotation
   a.multiply([1, 0, 0, 0]);
+  // @ts-expect-error inspectMatrix takes numbers
+  R.inspectMatrix('I');
 }
 void main;
