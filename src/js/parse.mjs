@@ -33,7 +33,14 @@ function quote(text, max = 40) {
 // Numbers with an optional unit; units must follow their number.
 const TOKEN = new RegExp(`(${NUMBER_SOURCE})\\s*(deg(?:rees?)?\\b|°|rad(?:ians?)?\\b)?`, 'g');
 const PLAIN_LINE = /^[\s\d.,;eE+-]*$/;
-const KEYED = /["']?\b([wxyz])["']?\s*[:=]\s*(\S+?)\s*(?=[,}\n\r]|$)/g;
+// "x: 1", "x = 1", "\"x\": 1", three.js's "_x: 1", Python's "x=1)"; the
+// value ends at a separator, a closing bracket or the end of the line.
+const KEYED = /["']?\b_?([wxyz])["']?\s*[:=]\s*([^\s,})\]]+)\s*(?=[,})\]\n\r]|$)/g;
+// ROS Pose / PoseStamped / TransformStamped: the quaternion is the block
+// after "orientation:" or "rotation:" (a position or translation also has x, y, z).
+const ROS_BLOCK = /["']?\b(orientation|rotation)["']?[ \t]*:[ \t]*/;
+// A unit after a closing bracket applies to every number: "[30, 20, 10] deg".
+const TRAILING_UNIT = /([)\]])\s*(deg(?:rees?)?|°|rad(?:ians?)?)\s*$/;
 
 /**
  * The numbers in a pasted text, in reading order.
@@ -54,11 +61,20 @@ export function parseNumbers(text) {
 
   let format = 'brackets';
   let body = raw.trim();
+  let degrees = null;
+  const unitAfter = TRAILING_UNIT.exec(body);
+  if (unitAfter) {
+    degrees = !unitAfter[2].startsWith('rad');
+    body = body.slice(0, unitAfter.index + 1);
+  }
   // A leading label such as "q =", "R:", "rotvec =" (but not a unit or a number).
   body = body.replace(/^[A-Za-z_][\w.]*\s*[:=]\s*(?=[[({\d+.-])/, '');
   if (/^(?:np\.|numpy\.)?array\s*\(/.test(body)) {
     format = 'numpy';
     body = body.replace(/^(?:np\.|numpy\.)?array\s*\(/, '(').replace(/,\s*dtype\s*=\s*[\w.]+\s*(?=\)\s*$)/, '');
+  } else if (/^(?:torch\.)?tensor\s*\(/.test(body)) {
+    format = 'torch';
+    body = body.replace(/^(?:torch\.)?tensor\s*\(/, '(').replace(/,\s*(?:dtype|device)\s*=\s*[\w.'":]+\s*(?=[,)]\s*)/g, '');
   } else if (/^\[[^\]]*;/.test(body) || (/^\[/.test(body) && !body.includes(',') && /\d\s+[+-]?\.?\d/.test(body))) {
     format = 'matlab';
   } else if (/^[[{]/.test(body)) {
@@ -71,7 +87,6 @@ export function parseNumbers(text) {
   }
 
   const values = [];
-  let degrees = null;
   let rest = '';
   let last = 0;
   for (const m of body.matchAll(TOKEN)) {
@@ -118,7 +133,8 @@ function plain(raw) {
 function readKeyed(raw) {
   const found = {};
   let count = 0;
-  for (const m of raw.matchAll(KEYED)) {
+  const block = rosBlock(raw);
+  for (const m of (block ?? raw).matchAll(KEYED)) {
     const key = m[1];
     const value = m[2].replace(/["',}]+$/, '');
     if (key in found) throw new SyntaxError(`${key} appears twice in the text`);
@@ -128,11 +144,36 @@ function readKeyed(raw) {
   }
   if (count < 3) return null;
   const format = /orientation|^\s*\w+\s*:\s*$|^\s*[wxyz]\s*:/m.test(raw) && !/^\s*\{\s*"/.test(raw) ? 'ros' : /^\s*\{/.test(raw) ? 'json' : 'keyed';
+  if (block !== null && !('w' in found)) throw new SyntaxError('the orientation block names no w: a quaternion needs x, y, z and w');
   const order = 'w' in found ? ['w', 'x', 'y', 'z'] : ['x', 'y', 'z'];
   for (const k of order) {
     if (!(k in found)) throw new SyntaxError(`the text names ${Object.keys(found).join(', ')} but not ${k}`);
   }
   return { values: order.map((k) => found[k]), rows: 1, format, degrees: null, keys: found };
+}
+
+/**
+ * The text of the quaternion block in a ROS message (YAML or JSON), or null
+ * when there is none: "orientation: {x: .., ..}" up to its closing brace, or
+ * the lines after "orientation:" indented deeper than it.
+ */
+function rosBlock(raw) {
+  const m = ROS_BLOCK.exec(raw);
+  if (!m) return null;
+  const after = raw.slice(m.index + m[0].length);
+  if (after.startsWith('{')) {
+    const end = after.indexOf('}');
+    return end < 0 ? after : after.slice(0, end + 1);
+  }
+  const lineStart = raw.lastIndexOf('\n', m.index) + 1;
+  const indent = raw.slice(lineStart, m.index).match(/^[ \t-]*/)[0].length;
+  const lines = [];
+  for (const line of after.split('\n').slice(1)) {
+    if (line.trim() === '') continue;
+    if (line.match(/^[ \t]*/)[0].length <= indent) break;
+    lines.push(line);
+  }
+  return lines.join('\n');
 }
 
 function countRows(body, format) {
@@ -182,6 +223,7 @@ const BY_COUNT = {
     { kind: 'rodrigues', label: 'Rodrigues (Gibbs) vector' },
   ],
 };
+const ANGLED = new Set(['angleAxis', 'rotationVector', 'euler']);
 const COUNT = { matrix: 9, quaternion: 4, angleAxis: 4, rotationVector: 3, euler: 3, mrp: 3, rodrigues: 3 };
 
 /**
@@ -217,6 +259,11 @@ export function parseRotationText(text, hint = {}) {
   } else {
     result.choices = BY_COUNT[n] ?? [];
   }
+  if (parsed.degrees !== null) {
+    // A unit says the numbers include angles: that rules out the unitless
+    // readings (a quaternion, a matrix, MRP, the Gibbs vector).
+    result.choices = result.choices.filter((c) => ANGLED.has(c.kind));
+  }
 
   if (hint.kind) {
     const want = COUNT[hint.kind];
@@ -227,10 +274,14 @@ export function parseRotationText(text, hint = {}) {
     const scalarFirst = hint.kind === 'quaternion' ? (hint.scalarFirst ?? null) : null;
     return { ...result, kind: hint.kind, scalarFirst, choices: result.choices.filter((c) => c.kind === hint.kind) };
   }
+  if (result.choices.length === 0 && parsed.degrees !== null && (n === 9 || n === 4 || n === 3)) {
+    throw new SyntaxError(`the text gives units (${parsed.degrees ? 'degrees' : 'radians'}), but ${n} numbers with a unit name no rotation`);
+  }
   if (result.choices.length === 0) {
     throw new SyntaxError(`found ${n} number${n === 1 ? '' : 's'}; a rotation takes 9 (matrix), 4 (quaternion or angle-axis) or 3 (rotation vector or Euler angles)`);
   }
   if (n === 9) return { ...result, kind: 'matrix' };
+  if (result.choices.length === 1) return { ...result, kind: result.choices[0].kind };
   if (n === 4 && hint.scalarFirst !== undefined) {
     return { ...result, kind: 'quaternion', scalarFirst: hint.scalarFirst, choices: result.choices.filter((c) => c.kind === 'quaternion' && c.scalarFirst === hint.scalarFirst) };
   }

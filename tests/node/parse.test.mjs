@@ -93,3 +93,43 @@ test('errors name the text', () => {
   assert.throws(() => read('{"matrix": [1,0,0,0,1,0,0,0,1]}', { kind: 'quaternion' }), /holds a matrix, not a quaternion/);
   assert.throws(() => parseNumbers(5), TypeError);
 });
+
+test('ROS Pose messages: the orientation block, not the position', () => {
+  const yaml = 'pose:\n  position:\n    x: 1.0\n    y: 2.0\n    z: 3.0\n  orientation:\n    x: 0.0\n    y: 0.0\n    z: 0.7071068\n    w: 0.7071068\n';
+  const json = '{"position": {"x": 1, "y": 2, "z": 3}, "orientation": {"x": 0, "y": 0, "z": 0.7071068, "w": 0.7071068}}';
+  const tf = 'transform:\n  translation: {x: 5, y: 6, z: 7}\n  rotation: {x: 0.0, y: 0.0, z: 0.7071068, w: 0.7071068}';
+  for (const t of [yaml, json, tf]) {
+    const r = read(t);
+    assert.equal(r.kind, 'quaternion', t);
+    assert.deepEqual(r.values, [0.7071068, 0, 0, 0.7071068], t);
+  }
+  assert.equal(read(yaml).format, 'ros');
+  assert.throws(() => read('orientation:\n  x: 0\n  y: 0\n  z: 1\nposition:\n  w: 1'), /orientation block names no w/);
+});
+
+test('call-like reprs: Python keyword arguments, three.js fields, torch tensors', () => {
+  const py = read('Quaternion(w=0.5, x=0.5, y=-0.5, z=0.5)');
+  assert.equal(py.kind, 'quaternion');
+  assert.deepEqual(py.values, [0.5, 0.5, -0.5, 0.5]);
+  const three = read('Quaternion {_x: 0, _y: 0, _z: 0.7071068, _w: 0.7071068}');
+  assert.equal(three.kind, 'quaternion');
+  assert.deepEqual(three.values, [0.7071068, 0, 0, 0.7071068]); // returned as w, x, y, z
+  const torch = read("tensor([0.1000, 0.2000, 0.3000], dtype=torch.float64)");
+  assert.equal(torch.format, 'torch');
+  assert.deepEqual(torch.values, [0.1, 0.2, 0.3]);
+});
+
+test('a unit after the brackets applies to all; units rule out the unitless readings', () => {
+  const r = read('[30, 20, 10] deg');
+  assert.equal(r.degrees, true);
+  assert.deepEqual(r.values, [30, 20, 10]);
+  assert.deepEqual(r.choices.map((c) => c.kind), ['rotationVector', 'euler']); // not MRP or Gibbs
+  assert.equal(read('(1.2, 0.1, 0.2) rad').degrees, false);
+  // Four numbers with a unit can only be an angle and an axis.
+  const aa = read('90°, 0, 0, 1');
+  assert.equal(aa.kind, 'angleAxis');
+  assert.deepEqual(aa.values, [90, 0, 0, 1]);
+  assert.throws(() => read('1° 0 0 0 1 0 0 0 1'), /9 numbers with a unit name no rotation/);
+  // A hint still decides.
+  assert.equal(read('90 deg 0 0 1', { kind: 'quaternion', scalarFirst: true }).kind, 'quaternion');
+});
