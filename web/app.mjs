@@ -1,34 +1,98 @@
 // The calculator page: reads fields, asks the facade, shows the answers.
-// No maths here: every number shown comes from the rotcalc module.
+// No maths here: every number shown comes from the rotcalc module; this file
+// only moves numbers between fields, the facade and the text it shows.
 import { init } from '../src/js/index.mjs';
-import { parseNumber } from '../src/js/parse.mjs';
+import { parseNumber, parseRotationText } from '../src/js/parse.mjs';
+import { display, el, fill, fmt, fmtNegated, list, tuple } from './format.mjs';
+import { FORMATS, codeFor } from './code.mjs';
+import { decodeHash, encodeHash, KINDS } from './hash.mjs';
+import { View3D } from './view3d.mjs';
+import { renderExplanation } from './explain.mjs';
+import { setupOperations } from './operations.mjs';
 
 const SEQUENCES = ['zyx', 'xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'xyx', 'xzx', 'yxy', 'yzy', 'zxz', 'zyz'];
-const DIGITS = 6;
-
-const $ = (sel, root = document) => root.querySelector(sel);
-const panels = Object.fromEntries([...document.querySelectorAll('.panel')].map((p) => [p.dataset.kind, p]));
-
-const state = {
-  rotation: null, // the last valid rotation
-  source: 'quaternion', // the panel it came from
-  degrees: false,
-  seq: 'ZYX',
+const ANGLED = new Set(['angleAxis', 'rotationVector', 'euler']);
+const GREEK = ['α', 'β', 'γ'];
+const FORMAT_NAMES = {
+  plain: 'plain numbers', brackets: 'a bracketed list', numpy: 'a NumPy array', torch: 'a PyTorch tensor',
+  matlab: 'a MATLAB matrix', json: 'JSON', ros: 'a ROS message', keyed: 'named components',
+};
+const KIND_NAMES = {
+  quaternion: 'quaternion', matrix: 'rotation matrix', angleAxis: 'angle-axis', rotationVector: 'rotation vector',
+  euler: 'Euler angles', mrp: 'modified Rodrigues parameters', rodrigues: 'Rodrigues (Gibbs) vector',
 };
 
-/** 6 significant digits, no trailing zeros, and no "-0". */
-function fmt(x) {
-  if (Object.is(x, -0) || x === 0) return '0';
-  const s = x.toPrecision(DIGITS);
-  if (s.includes('e')) return s.replace(/\.?0+e/, 'e');
-  return s.includes('.') ? s.replace(/\.?0+$/, '') : s;
+const $ = (sel, root = document) => root.querySelector(sel);
+const $$ = (sel, root = document) => [...root.querySelectorAll(sel)];
+const panels = Object.fromEntries($$('.panel').map((p) => [p.dataset.kind, p]));
+
+/** Everything a link reproduces, plus the current rotation. */
+const state = {
+  rotation: null, // the last valid rotation
+  source: 'euler', // the panel it came from
+  input: null, // the numbers of the source panel, as typed (or at full precision)
+  units: 'rad', order: 'wxyz', digits: '6', seq: 'ZYX', theme: 'auto', tol: '1e-6',
+  view: 'main', explain: '0', t: 0.5, cam: [30, 20],
+  a: '90°, 0, 0, 1', ak: 'angleAxis', b: '90°, 1, 0, 0', bk: 'angleAxis', v: '1, 0, 0', from: '1, 0, 0', to: '0, 1, 0',
+};
+let previousDigits = '6';
+let matrixNote = ''; // "replaced by the nearest rotation ..." until the next edit
+
+let Rotation;
+let has;
+let view;
+let ops;
+
+const degrees = () => state.units === 'deg';
+const unit = () => (degrees() ? '°' : ' rad');
+const scalarFirst = () => state.order === 'wxyz';
+const active = () => KINDS.filter((k) => !panels[k].hidden);
+
+// ---------------------------------------------------------------- facade glue
+
+/** A rotation from one representation's numbers, with explicit conventions. */
+function fromValues(kind, v, { degrees: deg = degrees(), scalarFirst: first = scalarFirst(), seq = state.seq, roundTrip = false } = {}) {
+  switch (kind) {
+    case 'quaternion': return Rotation.fromQuaternion(v, { scalarFirst: first });
+    case 'matrix': return roundTrip
+      ? Rotation.fromMatrix(v, { orthonormalize: true }) // rounded digits are rarely orthogonal
+      : Rotation.fromMatrix(v, { tolerance: Number(state.tol) });
+    case 'angleAxis': return Rotation.fromAngleAxis(v[0], v.slice(1), { degrees: deg });
+    case 'rotationVector': return Rotation.fromRotationVector(v, { degrees: deg });
+    case 'euler': return Rotation.fromEuler(seq, v, { degrees: deg });
+    case 'mrp': return Rotation.fromMRP(v);
+    case 'rodrigues': return Rotation.fromRodrigues(v);
+    default: throw new Error(`unknown representation ${kind}`);
+  }
 }
 
-const unit = () => (state.degrees ? '°' : ' rad');
-
-function fields(panel) {
-  return [...panel.querySelectorAll('input[data-field]')];
+/** One representation's numbers of a rotation, in the page's conventions. */
+function toValues(kind, r) {
+  const d = { degrees: degrees() };
+  switch (kind) {
+    case 'quaternion': return r.toQuaternion({ scalarFirst: scalarFirst() });
+    case 'matrix': return r.toMatrix().flat();
+    case 'angleAxis': { const { angle, axis } = r.toAngleAxis(d); return [angle, ...axis]; }
+    case 'rotationVector': return r.toRotationVector(d);
+    case 'euler': return r.toEuler(state.seq, d).angles;
+    case 'mrp': return r.toMRP();
+    case 'rodrigues': return r.toRodrigues();
+    default: throw new Error(`unknown representation ${kind}`);
+  }
 }
+
+/** A facade message worded for the page: no function prefix, no echo of the values. */
+function pageMessage(error) {
+  return error.message
+    .replace(/^Rotation\.\w+: /, '')
+    .replace(/; pass \{ orthonormalize: true \} for the nearest rotation/, '')
+    .replace(/: \[[\s\S]*\]$/, '')
+    .replace(/^m is not a rotation matrix/, 'not a rotation matrix');
+}
+
+// ------------------------------------------------------------------- fields
+
+const fields = (panel) => $$('input[data-field]', panel);
 
 function setFields(panel, values) {
   fields(panel).forEach((input, i) => {
@@ -37,11 +101,14 @@ function setFields(panel, values) {
   });
 }
 
+function labelOf(input) {
+  return input.getAttribute('aria-label') || input.closest('label')?.textContent.replace(/\s+/g, ' ').trim() || input.dataset.field;
+}
+
 function readFields(panel) {
   return fields(panel).map((input) => {
-    const label = input.getAttribute('aria-label') || input.closest('label')?.textContent.trim() || input.dataset.field;
     try {
-      const x = parseNumber(input.value, label);
+      const x = parseNumber(input.value, labelOf(input));
       input.removeAttribute('aria-invalid');
       return x;
     } catch (e) {
@@ -52,136 +119,618 @@ function readFields(panel) {
 }
 
 function showError(panel, error) {
-  $('[data-error]', panel).textContent = error ? error.message.replace(/^Rotation\.\w+: /, '') : '';
+  $('[data-error]', panel).textContent = error ? pageMessage(error) : '';
+  if (!error) for (const input of fields(panel)) input.removeAttribute('aria-invalid');
 }
 
+const text = (panel, sel, value) => {
+  const node = $(sel, panel);
+  if (node) node.textContent = value;
+};
+
+// ----------------------------------------------------------------- labels
+
 function sequenceWords(seq) {
-  const axes = [...seq.toLowerCase()];
+  const [a, b, c] = [...seq];
   if (seq === seq.toUpperCase()) {
-    return `Intrinsic (moving axes): rotate about ${axes[0]}, then about the new ${axes[1]}, then about the newer ${axes[2]}. ` +
-      `R = R${axes[0]}(α)·R${axes[1]}(β)·R${axes[2]}(γ).`;
+    return `Intrinsic (moving axes): rotate by α about ${a}, then by β about the new ${b}, then by γ about the newer ${c}: ` +
+      `R = R${a.toLowerCase()}(α)·R${b.toLowerCase()}(β)·R${c.toLowerCase()}(γ).`;
   }
-  return `Extrinsic (fixed axes): rotate about the fixed ${axes[0]}, then the fixed ${axes[1]}, then the fixed ${axes[2]}. ` +
-    `R = R${axes[2]}(γ)·R${axes[1]}(β)·R${axes[0]}(α).`;
+  return `Extrinsic (fixed axes): rotate by α about the fixed ${a}, then by β about the fixed ${b}, then by γ about the fixed ${c}: ` +
+    `R = R${c}(γ)·R${b}(β)·R${a}(α).`;
 }
 
 function buildSequencePicker() {
   const select = $('#euler-seq');
-  for (const [group, list] of [['Intrinsic (moving axes)', SEQUENCES.map((s) => s.toUpperCase())], ['Extrinsic (fixed axes)', SEQUENCES]]) {
-    const og = document.createElement('optgroup');
-    og.label = group;
-    for (const seq of list) {
-      const o = document.createElement('option');
-      o.value = seq;
-      o.textContent = `${seq} — ${seq === seq.toUpperCase() ? 'intrinsic' : 'extrinsic'}`;
-      og.append(o);
-    }
-    select.append(og);
+  for (const [group, seqs] of [['Intrinsic (moving axes)', SEQUENCES.map((s) => s.toUpperCase())], ['Extrinsic (fixed axes)', SEQUENCES]]) {
+    select.append(el('optgroup', { label: group }, seqs.map((seq) =>
+      el('option', { value: seq }, `${seq} — ${seq === seq.toUpperCase() ? 'intrinsic' : 'extrinsic'}`))));
   }
-  select.value = state.seq;
 }
 
-function labelEulerAxes() {
+function labelAll() {
+  const u = degrees() ? '°' : 'rad';
+  for (const span of $$('[data-unit]')) span.textContent = `(${u})`;
   [...state.seq].forEach((axis, i) => {
-    $(`[data-axis-label="${i}"]`).textContent = `${axis.toLowerCase()}${unit().trim() ? ` (${unit().trim()})` : ''}`;
+    $(`[data-axis-label="${i}"]`).textContent = `${axis} · ${GREEK[i]} (${u})`;
+    const input = $(`#panel-euler input[data-field="e${i}"]`);
+    input.setAttribute('aria-label', `${['first', 'second', 'third'][i]} angle ${GREEK[i]}, about ${axis}, ${degrees() ? 'degrees' : 'radians'}`);
   });
   $('#euler-words').textContent = sequenceWords(state.seq);
+  const names = scalarFirst() ? ['w', 'x', 'y', 'z'] : ['x', 'y', 'z', 'w'];
+  names.forEach((n, i) => {
+    $(`[data-q-label="${i}"]`).textContent = n;
+    $(`#panel-quaternion input[data-field="q${i}"]`).setAttribute('aria-label', `quaternion ${n}`);
+  });
+  $('#q-formula').textContent = scalarFirst() ? 'q = [w, x, y, z]' : 'q = [x, y, z, w]';
+  $('#euler-seq').value = state.seq;
+  $(`#units input[value="${state.units}"]`).checked = true;
+  $(`#order input[value="${state.order}"]`).checked = true;
+  $('#digits').value = state.digits;
+  $('#full-precision').setAttribute('aria-pressed', String(state.digits === 'full'));
+  $('#theme').value = state.theme;
+  $('#tolerance').value = state.tol;
+  display.digits = state.digits === 'full' ? 'full' : Number(state.digits);
+  // Wider fields for more digits (full precision: up to 23 characters).
+  document.body.classList.toggle('wide', state.digits === 'full' || Number(state.digits) > 9);
+  if (state.theme === 'auto') delete document.documentElement.dataset.theme;
+  else document.documentElement.dataset.theme = state.theme;
 }
 
-/** Read a panel into a Rotation through the facade (throws with a message). */
-function readPanel(kind) {
-  const panel = panels[kind];
-  const options = { degrees: state.degrees };
-  const v = readFields(panel);
-  switch (kind) {
-    case 'quaternion': return Rotation.fromQuaternion(v);
-    case 'matrix': return Rotation.fromMatrix([v.slice(0, 3), v.slice(3, 6), v.slice(6, 9)]);
-    case 'angleAxis': return Rotation.fromAngleAxis(v[0], v.slice(1), options);
-    case 'rotationVector': return Rotation.fromRotationVector(v, options);
-    case 'euler': return Rotation.fromEuler(state.seq, v, options);
-    default: throw new Error(`unknown panel ${kind}`);
+// ----------------------------------------------------------------- render
+
+/**
+ * Show the current rotation everywhere. keepSource leaves the source panel
+ * as typed; otherwise it is rewritten from the rotation too.
+ */
+function render({ keepSource = true } = {}) {
+  const r = state.rotation;
+  for (const kind of active()) {
+    const panel = panels[kind];
+    const isSource = kind === state.source;
+    if (!(isSource && keepSource)) {
+      try {
+        const values = toValues(kind, r);
+        setFields(panel, values);
+        text(panel, '[data-unavailable]', '');
+        if (isSource) state.input = values;
+      } catch (e) {
+        // Only the Gibbs vector has a rotation it cannot name (a half turn).
+        for (const input of fields(panel)) input.value = '';
+        text(panel, '[data-unavailable]', pageMessage(e));
+      }
+      showError(panel, null);
+    }
+    panel.classList.toggle('source', isSource);
+    $('[data-badge]', panel).hidden = !isSource;
+    panel.setAttribute('aria-current', isSource ? 'true' : 'false');
   }
+  renderQuaternionNotes(r);
+  renderMatrixNotes();
+  renderPairs(r);
+  renderRotationVectorNotes(r);
+  renderEulerNotes(r);
+  renderRoundTrips(r);
+  renderCode(r);
+  if (state.explain === '1') renderExplanation($('#explain-body'), r.explain({ degrees: degrees() }), unit());
+  ops?.update(); // operands typed in page units follow a unit switch; also redraws the view
+}
+
+function renderQuaternionNotes(r) {
+  const panel = panels.quaternion;
+  if (state.source === 'quaternion' && state.input) {
+    const { norm } = Rotation.inspectQuaternion(state.input);
+    text(panel, '[data-norm]', `|q| = ${fmt(norm)} as typed, before normalisation${norm === 1 ? ' (already unit)' : '; every other panel uses q / |q|'}.`);
+  } else {
+    text(panel, '[data-norm]', '');
+  }
+  const q = r.toQuaternion({ scalarFirst: scalarFirst() });
+  text(panel, '[data-equiv]', `q = [${list(q)}] and −q = [${q.map(fmtNegated).join(', ')}] are the same rotation; the panels show the sign with w ≥ 0.`);
+}
+
+function renderMatrixNotes() {
+  if (state.source !== 'matrix') {
+    text(panels.matrix, '[data-diagnostics]', '');
+    $('[data-reflection]', panels.matrix).hidden = true;
+    $('#use-nearest').hidden = true;
+  }
+  text(panels.matrix, '[data-nearest]', matrixNote);
 }
 
 function renderPairs(r) {
-  const { kind, pairs } = r.angleAxisPairs({ degrees: state.degrees });
-  const box = $('[data-pairs]', panels.angleAxis);
-  const pair = (p) => `[${fmt(p.angle)}${unit()}, (${p.axis.map(fmt).join(', ')})]`;
+  const { kind, pairs } = r.angleAxisPairs({ degrees: degrees() });
+  const pair = (p) => `[${fmt(p.angle)}${unit()}, (${list(p.axis)})]`;
   const lines = {
-    identity: () => ['The identity: θ = 0 and <em>any</em> unit axis v names it.'],
-    'half-turn': () => [`A half turn (θ = π): two pairs, ${pair(pairs[0])} and ${pair(pairs[1])}.`, 'The axis is defined only up to its sign.'],
-    general: () => [`Two pairs name this rotation: [θ, v] = ${pair(pairs[0])} and [−θ, −v] = ${pair(pairs[1])}.`],
+    identity: () => [['The identity: θ = 0, and ', el('em', {}, 'any'), ' unit axis v names it (nothing moves, so no axis is singled out).']],
+    'half-turn': () => [[`A half turn (θ = 180°): two pairs, ${pair(pairs[0])} and ${pair(pairs[1])}.`], ['The axis is defined only up to its sign.']],
+    general: () => [[`Two pairs name this rotation: [θ, v] = ${pair(pairs[0])} and [−θ, −v] = ${pair(pairs[1])}.`]],
   }[kind]();
-  box.replaceChildren(...lines.map((html) => {
-    const p = document.createElement('p');
-    // Only our own fixed markup (<em>) and formatted numbers reach innerHTML.
-    p.innerHTML = html;
-    return p;
-  }));
+  fill($('[data-pairs]', panels.angleAxis), lines.map((parts) => el('p', {}, ...parts)));
 }
 
-function render(except) {
-  const r = state.rotation;
-  const d = { degrees: state.degrees };
-  if (except !== 'quaternion') setFields(panels.quaternion, r.toQuaternion());
-  if (except !== 'matrix') setFields(panels.matrix, r.toMatrix().flat());
-  if (except !== 'angleAxis') {
-    const { angle, axis } = r.toAngleAxis(d);
-    setFields(panels.angleAxis, [angle, ...axis]);
-  }
-  if (except !== 'rotationVector') setFields(panels.rotationVector, r.toRotationVector(d));
+function renderRotationVectorNotes(r) {
+  const { kind } = r.angleAxisPairs();
+  const e = r.toRotationVector({ degrees: degrees() });
+  text(panels.rotationVector, '[data-equiv]', {
+    identity: 'e = 0: the identity.',
+    'half-turn': `|e| = π: a half turn, so e and −e = (${e.map(fmtNegated).join(', ')}) name the same rotation.`,
+    general: '|e| = θ < π: the shortest rotation vector (adding 2π·v to it names the same rotation again).',
+  }[kind]);
+}
+
+function renderEulerNotes(r) {
+  const panel = panels.euler;
+  const d = { degrees: degrees() };
   const euler = r.toEuler(state.seq, d);
-  if (except !== 'euler') setFields(panels.euler, euler.angles);
-  $('[data-warning]', panels.euler).textContent = euler.gimbalLock
-    ? `Gimbal lock: the middle angle is at its singular value, so the first and third axes coincide; only the sum or the difference of the first and third angles is determined. The angles shown reproduce the rotation exactly.`
-    : '';
-  renderPairs(r);
-  const q = panels.quaternion;
-  $('[data-note]', q).textContent = '';
-  for (const [kind, panel] of Object.entries(panels)) {
-    panel.classList.toggle('source', kind === state.source);
-    if (kind !== except) showError(panel, null);
+  const warning = $('[data-warning]', panel);
+  if (euler.gimbalLock) {
+    const f = r.eulerFamily(state.seq, d);
+    const [a, , c] = [...state.seq];
+    warning.textContent = `Gimbal lock: β is at ${fmt(f.middle)}${unit()}, where the ${a} and ${c} rotations turn about the same line. ` +
+      `Only their ${f.fixed} is fixed, α ${f.coefficient > 0 ? '+' : '−'} γ = ${fmt(f.value)}${unit()}: ` +
+      `every triple (α, ${fmt(f.middle)}, γ) with that ${f.fixed} is this same rotation, and a small change of the rotation can move α and γ a lot. ` +
+      'The triple shown is one member of the family and reproduces the rotation exactly.';
+    text(panel, '[data-alt]', 'No second solution: at gimbal lock the triples form a one-parameter family instead.');
+  } else {
+    warning.textContent = '';
+    if (has.eulerAlt) {
+      const alt = r.toEuler(state.seq, { ...d, alternative: true });
+      text(panel, '[data-alt]', `The other solution: (α, β, γ) = (${list(alt.angles)})${unit()}: the same rotation, with β on the other side of its range.`);
+    } else {
+      text(panel, '[data-alt]', '');
+    }
   }
 }
+
+function renderRoundTrips(r) {
+  for (const kind of active()) {
+    const panel = panels[kind];
+    const check = $('[data-check]', panel);
+    if (kind === state.source) {
+      check.textContent = 'This is the input.';
+      continue;
+    }
+    try {
+      const rebuilt = fromValues(kind, readFields(panel), { roundTrip: true });
+      const angle = rebuilt.angleTo(r, { degrees: degrees() });
+      check.textContent = `Round trip: rebuilt from the digits shown, ${fmt(angle, 2)}${unit()} from the input.`;
+    } catch {
+      check.textContent = '';
+    }
+  }
+}
+
+function renderCode(r) {
+  $('#code-text').value = codeFor($('#code-format').value, { quaternion: r.toQuaternion(), matrix: r.toMatrix(), json: r.toJSON() });
+}
+
+// --------------------------------------------------------------- the 3D view
+
+function changed() {
+  scheduleHash();
+  if (!view) return;
+  const scene = ops?.scene();
+  const r = state.rotation;
+  if (scene) {
+    view.show(scene);
+  } else {
+    const { angle, axis } = r.toAngleAxis();
+    view.show({
+      frames: [{ rotation: r, label: '′', style: 'main' }],
+      axis: angle === 0 ? null : { angle, axis },
+      arcs: angle === 0 ? [] : [{ at: (t) => Rotation.fromAngleAxis(angle * t, axis), style: 'main' }],
+    });
+  }
+  const shown = scene ? scene.frames[2].rotation : r;
+  const [x, y, z] = [[1, 0, 0], [0, 1, 0], [0, 0, 1]].map((e) => list(shown.apply(e)));
+  $('#view-desc').textContent = `${scene ? 'Interpolated' : 'Rotated'} frame: x′ = (${x}), y′ = (${y}), z′ = (${z}).`;
+}
+
+// --------------------------------------------------------------------- input
 
 function onInput(kind) {
   const panel = panels[kind];
+  matrixNote = '';
+  let values;
   try {
-    const r = readPanel(kind);
-    state.rotation = r;
-    state.source = kind;
-    showError(panel, null);
-    render(kind);
+    values = readFields(panel);
   } catch (e) {
     showError(panel, e);
+    if (kind === 'matrix') matrixDiagnostics(null);
+    return;
+  }
+  try {
+    const r = fromValues(kind, values);
+    state.rotation = r;
+    state.source = kind;
+    state.input = values;
+    showError(panel, null);
+    if (kind === 'matrix') matrixDiagnostics(values, null);
+    render();
+  } catch (e) {
+    showError(panel, e);
+    if (kind === 'matrix') matrixDiagnostics(values, e);
+    else if (kind === 'quaternion') text(panel, '[data-norm]', `|q| = ${fmt(Rotation.inspectQuaternion(values).norm)} as typed.`);
   }
 }
 
-let Rotation;
+/** det R and the orthogonality error of a typed matrix, and what to do about a reject. */
+function matrixDiagnostics(values, error) {
+  const panel = panels.matrix;
+  const reflection = $('[data-reflection]', panel);
+  const nearest = $('#use-nearest');
+  text(panel, '[data-nearest]', '');
+  if (!values) {
+    text(panel, '[data-diagnostics]', '');
+    reflection.hidden = true;
+    nearest.hidden = true;
+    return;
+  }
+  const { orthogonalityError, determinant } = Rotation.inspectMatrix(values);
+  const verdict = error ? 'not a rotation' : `a rotation (within the tolerance ${state.tol})`;
+  text(panel, '[data-diagnostics]', `As typed: det R = ${fmt(determinant)}, ‖RᵀR − I‖F = ${fmt(orthogonalityError, 3)}: ${verdict}.`);
+  reflection.hidden = !(error && determinant < 0);
+  if (!reflection.hidden) {
+    reflection.textContent = `det R = ${fmt(determinant)} < 0: this matrix is a reflection (it mirrors space, turning a right-handed frame into a left-handed one). ` +
+      'No rotation does that, so it is refused rather than “fixed”: check for one flipped sign, a swapped pair of rows or columns, or a left-handed source frame.';
+  } else if (error && determinant === 0) {
+    reflection.hidden = false;
+    reflection.textContent = 'det R = 0: the matrix is singular (it flattens space), so no rotation is near it in a meaningful way.';
+  }
+  nearest.hidden = !(error && determinant > 0);
+}
+
+function useNearest() {
+  let values;
+  try {
+    values = readFields(panels.matrix);
+  } catch (e) {
+    showError(panels.matrix, e);
+    return;
+  }
+  let rotation;
+  let how = '';
+  try {
+    if (has.nearest) {
+      const n = Rotation.nearest(values, { degrees: true });
+      rotation = n.rotation;
+      how = `, which turns some direction ${fmt(n.angle, 3)}° away from where the typed matrix sends it (‖R − M‖F = ${fmt(n.distance, 3)})`;
+    } else {
+      rotation = Rotation.fromMatrix(values, { orthonormalize: true });
+    }
+  } catch (e) {
+    showError(panels.matrix, e);
+    return;
+  }
+  state.rotation = rotation;
+  state.source = 'matrix';
+  render({ keepSource: false });
+  matrixNote = `Replaced the typed matrix by the nearest rotation (orthogonal Procrustes)${how}.`;
+  renderMatrixNotes();
+  text(panels.matrix, '[data-diagnostics]', '');
+  $('#use-nearest').hidden = true;
+  $('[data-reflection]', panels.matrix).hidden = true;
+  $('#use-nearest').blur();
+  fields(panels.matrix)[0].focus();
+}
+
+// --------------------------------------------------------------- paste box
+
+function choiceLabel(choice) {
+  if (choice.kind === 'euler') return `Euler angles (${state.seq}, ${state.seq === state.seq.toUpperCase() ? 'intrinsic' : 'extrinsic'})`;
+  return choice.label;
+}
+
+const available = (choice) => !panels[choice.kind]?.hidden;
+
+function onPaste() {
+  const textValue = $('#paste-text').value;
+  const read = $('#paste-read');
+  const error = $('#paste-error');
+  const choices = $('#paste-choices');
+  choices.replaceChildren();
+  if (textValue.trim() === '') {
+    read.textContent = '';
+    error.textContent = '';
+    return;
+  }
+  let parsed;
+  try {
+    parsed = parseRotationText(textValue);
+  } catch (e) {
+    read.textContent = '';
+    error.textContent = e.message;
+    return;
+  }
+  error.textContent = '';
+  const options = parsed.kind ? [parsed] : parsed.choices.filter(available);
+  const n = parsed.values.length;
+  const units = parsed.degrees === null ? '' : parsed.degrees ? ', in degrees' : ', in radians';
+  if (parsed.kind && available(parsed)) {
+    const label = parsed.kind === 'quaternion'
+      ? `quaternion [${parsed.scalarFirst === false ? 'x, y, z, w' : 'w, x, y, z'}]`
+      : KIND_NAMES[parsed.kind];
+    read.textContent = `Read ${n} numbers (${FORMAT_NAMES[parsed.format] ?? parsed.format}) as a ${label}${units}.`;
+    applyParsed(parsed.kind, parsed.values, parsed);
+    return;
+  }
+  if (options.length === 0) {
+    read.textContent = '';
+    error.textContent = `Found ${n} numbers, but no representation of this page takes them.`;
+    return;
+  }
+  read.textContent = `Read ${n} numbers (${FORMAT_NAMES[parsed.format] ?? parsed.format}${units}). Which is it?`;
+  for (const choice of options) {
+    const button = el('button', { type: 'button' }, choiceLabel(choice));
+    button.addEventListener('click', () => {
+      read.textContent = `Read ${n} numbers as ${choiceLabel(choice)}${units}.`;
+      choices.replaceChildren();
+      applyParsed(choice.kind, parsed.values, { scalarFirst: choice.scalarFirst ?? null, degrees: parsed.degrees });
+      $('#paste-text').focus();
+    });
+    choices.append(button);
+  }
+}
+
+/** Put pasted numbers into their panel, as if typed there. */
+function applyParsed(kind, values, { scalarFirst: first = null, degrees: deg = null }) {
+  const panel = panels[kind];
+  let v = values;
+  if (kind === 'quaternion' && first !== null && first !== scalarFirst()) {
+    // Reorder (w, x, y, z) <-> (x, y, z, w) into the page's order: a permutation.
+    v = first ? [values[1], values[2], values[3], values[0]] : [values[3], values[0], values[1], values[2]];
+  }
+  if (ANGLED.has(kind) && deg !== null && deg !== degrees()) {
+    // The text's unit differs from the page's: convert through the facade.
+    try {
+      state.rotation = fromValues(kind, v, { degrees: deg });
+      state.source = kind;
+      matrixNote = '';
+      render({ keepSource: false });
+      $('#paste-read').textContent += ` Converted to ${degrees() ? 'degrees' : 'radians'}, the page's unit.`;
+    } catch (e) {
+      $('#paste-error').textContent = pageMessage(e);
+    }
+    return;
+  }
+  fields(panel).forEach((input, i) => { input.value = String(v[i]); });
+  onInput(kind);
+  const err = $('[data-error]', panel).textContent;
+  $('#paste-error').textContent = err ? `${KIND_NAMES[kind]}: ${err}` : '';
+}
+
+/** An operand or any text: a rotation and what was read. */
+function readRotation(textValue, kind) {
+  const hint = kind === 'auto' ? {} : kind === 'quaternion' ? { kind, scalarFirst: scalarFirst() } : { kind };
+  const parsed = parseRotationText(textValue, hint);
+  if (!parsed.kind) {
+    const options = parsed.choices.filter(available).map(choiceLabel);
+    throw new SyntaxError(`${parsed.values.length} numbers could be ${options.join(', or ')}: choose under “Given as”.`);
+  }
+  if (!available(parsed)) throw new SyntaxError(`this build of rotcalc has no ${KIND_NAMES[parsed.kind]}`);
+  const deg = parsed.degrees ?? degrees();
+  const first = parsed.scalarFirst ?? scalarFirst();
+  const rotation = fromValues(parsed.kind, parsed.values, { degrees: deg, scalarFirst: first });
+  const label = parsed.kind === 'quaternion' ? `quaternion [${first ? 'w, x, y, z' : 'x, y, z, w'}]` : choiceLabel({ kind: parsed.kind, label: KIND_NAMES[parsed.kind] });
+  return { rotation, note: `Read as ${label}${ANGLED.has(parsed.kind) ? `, ${deg ? 'degrees' : 'radians'}` : ''}.` };
+}
+
+function describe(r) {
+  const q = r.toQuaternion({ scalarFirst: scalarFirst() });
+  const { angle, axis } = r.toAngleAxis({ degrees: degrees() });
+  return `q = [${list(q)}];  θ = ${fmt(angle)}${unit()} about (${list(axis)})`;
+}
+
+function load(r) {
+  state.rotation = r;
+  state.source = 'quaternion';
+  matrixNote = '';
+  render({ keepSource: false });
+  $('#status').textContent = 'Loaded into the calculator.';
+  fields(panels.quaternion)[0].focus();
+}
+
+// ----------------------------------------------------------------- the link
+
+let hashTimer = 0;
+let lastHash = '';
+
+function currentHash() {
+  return encodeHash({ ...state, src: state.source, in: state.input });
+}
+
+function scheduleHash() {
+  clearTimeout(hashTimer);
+  hashTimer = setTimeout(writeHash, 250);
+}
+
+function writeHash() {
+  clearTimeout(hashTimer);
+  lastHash = currentHash();
+  if (location.hash !== lastHash) history.replaceState(null, '', lastHash);
+}
+
+/** Apply a link's state; returns false when there was none. */
+function applyHash(hash) {
+  const { settings, problems } = decodeHash(hash);
+  const list = $('#link-problems');
+  list.replaceChildren(...problems.map((p) => el('li', {}, `From the link: ${p}.`)));
+  const keys = Object.keys(settings);
+  if (keys.length === 0) return false;
+  for (const key of ['units', 'order', 'digits', 'seq', 'theme', 'tol', 'view', 'explain', 'a', 'ak', 'b', 'bk', 'v', 'from', 'to', 't', 'cam']) {
+    if (key in settings) state[key] = settings[key];
+  }
+  if (state.digits !== 'full') previousDigits = state.digits;
+  if (settings.src && settings.in && !panels[settings.src].hidden) {
+    try {
+      state.rotation = fromValues(settings.src, settings.in);
+      state.source = settings.src;
+      state.input = settings.in;
+      fields(panels[settings.src]).forEach((input, i) => { input.value = String(settings.in[i]); });
+    } catch (e) {
+      list.append(el('li', {}, `From the link: the rotation was not used: ${pageMessage(e)}.`));
+    }
+  } else if (settings.src && panels[settings.src]?.hidden) {
+    list.append(el('li', {}, `From the link: this build has no ${KIND_NAMES[settings.src]} panel; the rotation was not used.`));
+  }
+  return true;
+}
+
+function loadFromHash() {
+  applyHash(location.hash);
+  labelAll();
+  $('#explain').open = state.explain === '1';
+  view?.setCamera(state.cam[0], state.cam[1]);
+  render({ keepSource: true });
+  // The source panel shows the numbers as the link gives them.
+  ops?.reset();
+  lastHash = location.hash;
+}
+
+// ------------------------------------------------------------------ set-up
+
+function featureFlags() {
+  const r = Rotation.identity();
+  let eulerAlt = false;
+  try {
+    r.toEuler('ZYX', { alternative: true });
+    eulerAlt = true;
+  } catch { /* this facade has no second solution */ }
+  return {
+    mrp: typeof Rotation.fromMRP === 'function' && typeof r.toMRP === 'function',
+    rodrigues: typeof Rotation.fromRodrigues === 'function' && typeof r.toRodrigues === 'function',
+    eulerAlt,
+    slerp: typeof r.slerp === 'function',
+    twoVectors: typeof Rotation.fromTwoVectors === 'function',
+    nearest: typeof Rotation.nearest === 'function',
+  };
+}
+
+function wire() {
+  for (const kind of KINDS) {
+    for (const input of fields(panels[kind])) input.addEventListener('input', () => onInput(kind));
+  }
+  $('#euler-seq').addEventListener('change', (e) => {
+    state.seq = e.target.value;
+    labelAll();
+    render({ keepSource: state.source !== 'euler' });
+    if (state.source === 'euler') render({ keepSource: false });
+  });
+  $('#units').addEventListener('change', (e) => {
+    state.units = e.target.value;
+    labelAll();
+    render({ keepSource: !ANGLED.has(state.source) });
+  });
+  $('#order').addEventListener('change', (e) => {
+    const before = scalarFirst();
+    state.order = e.target.value;
+    labelAll();
+    if (state.source === 'quaternion' && state.input && before !== scalarFirst()) {
+      const q = state.input;
+      state.input = before ? [q[1], q[2], q[3], q[0]] : [q[3], q[0], q[1], q[2]];
+      fields(panels.quaternion).forEach((input, i) => { input.value = String(state.input[i]); });
+      state.rotation = fromValues('quaternion', state.input);
+    }
+    render();
+  });
+  $('#digits').addEventListener('change', (e) => {
+    state.digits = e.target.value;
+    if (state.digits !== 'full') previousDigits = state.digits;
+    labelAll();
+    render({ keepSource: true });
+  });
+  $('#full-precision').addEventListener('click', () => {
+    state.digits = state.digits === 'full' ? previousDigits : 'full';
+    labelAll();
+    render({ keepSource: false });
+  });
+  $('#theme').addEventListener('change', (e) => {
+    state.theme = e.target.value;
+    labelAll();
+    view.request();
+    scheduleHash();
+  });
+  $('#tolerance').addEventListener('change', (e) => {
+    state.tol = e.target.value;
+    if (state.source === 'matrix') onInput('matrix');
+    scheduleHash();
+  });
+  $('#use-nearest').addEventListener('click', useNearest);
+  $('#paste-text').addEventListener('input', onPaste);
+  $('#code-format').addEventListener('change', () => renderCode(state.rotation));
+  $('#copy-code').addEventListener('click', () => copy($('#code-text').value, 'Copied.'));
+  $('#copy-link').addEventListener('click', () => {
+    writeHash();
+    copy(location.href, 'Link copied: it holds the rotation and every setting.');
+  });
+  $('#view-reset').addEventListener('click', () => {
+    view.setCamera(30, 20);
+    state.cam = [30, 20];
+    scheduleHash();
+  });
+  $('#explain').addEventListener('toggle', () => {
+    state.explain = $('#explain').open ? '1' : '0';
+    if (state.explain === '1') renderExplanation($('#explain-body'), state.rotation.explain({ degrees: degrees() }), unit());
+    scheduleHash();
+  });
+  window.addEventListener('hashchange', () => {
+    if (location.hash !== lastHash) loadFromHash();
+  });
+}
+
+async function copy(value, done) {
+  const status = $('#copy-status');
+  try {
+    await navigator.clipboard.writeText(value);
+    status.textContent = done;
+  } catch {
+    // No clipboard permission (e.g. an insecure origin): select it for Ctrl+C.
+    const box = $('#code-text');
+    if (value === box.value) {
+      box.focus();
+      box.select();
+    }
+    status.textContent = 'The browser did not allow copying: the text is selected, press Ctrl+C.';
+  }
+  $('#status').textContent = status.textContent;
+}
 
 async function main() {
   ({ Rotation } = await init());
+  has = featureFlags();
+  panels.mrp.hidden = !has.mrp;
+  panels.rodrigues.hidden = !has.rodrigues;
   buildSequencePicker();
-  labelEulerAxes();
+  const digits = $('#digits');
+  for (let d = 3; d <= 17; ++d) digits.append(el('option', { value: String(d) }, String(d)));
+  digits.append(el('option', { value: 'full' }, 'full'));
+  $('#code-format').append(...FORMATS.map((f) => el('option', { value: f.id }, f.label)));
+
   state.rotation = Rotation.fromEuler('ZYX', [30, 20, 10], { degrees: true });
   state.source = 'euler';
-  render();
+  const fromLink = applyHash(location.hash);
+  labelAll();
+  $('#explain').open = state.explain === '1';
+  render({ keepSource: fromLink && state.input !== null });
+  performance.mark('rotcalc:first-result');
 
-  for (const [kind, panel] of Object.entries(panels)) {
-    for (const input of fields(panel)) input.addEventListener('input', () => onInput(kind));
-  }
-  $('#euler-seq').addEventListener('change', (ev) => {
-    state.seq = ev.target.value;
-    labelEulerAxes();
-    if (state.source === 'euler') state.source = 'quaternion';
-    render();
+  view = new View3D($('#view'), Rotation, (yaw, pitch) => {
+    state.cam = [Math.round(yaw), Math.round(pitch)];
+    scheduleHash();
   });
-  $('#units').addEventListener('change', (ev) => {
-    state.degrees = ev.target.value === 'deg';
-    labelEulerAxes();
-    render();
+  view.setCamera(state.cam[0], state.cam[1]);
+  ops = setupOperations({
+    Rotation, has, state, readRotation, describe, load, changed, unit, degrees,
+    kindOptions: () => [{ value: 'auto', label: 'detect from the text' },
+      ...KINDS.filter((k) => !panels[k].hidden).map((k) => ({
+        value: k,
+        label: k === 'quaternion' ? `quaternion (${scalarFirst() ? 'w, x, y, z' : 'x, y, z, w'})` : k === 'euler' ? `Euler angles (${state.seq})` : KIND_NAMES[k],
+      }))],
   });
-  $('#status').textContent = 'Ready.';
+  ops.reset();
+  wire();
+  lastHash = location.hash;
+  $('#status').textContent = 'Ready. Edit any panel: the others follow.';
   document.body.dataset.ready = 'true';
 }
 

@@ -1,0 +1,60 @@
+// The explain view: the chapter's steps (sections 1.1.2 and 1.2) with the
+// current rotation's numbers, all of them from Rotation.explain(). Fixed
+// words, numbers through textContent.
+import { el, fill, fmt, matrixTable, tuple } from './format.mjs';
+
+const step = (title, ...body) => el('li', {}, el('h3', {}, title), ...body);
+const p = (...parts) => el('p', {}, ...parts);
+const eq = (...parts) => el('div', { class: 'eq' }, ...parts);
+
+/**
+ * @param {HTMLElement} box
+ * @param {ReturnType<import('../src/js/index.mjs').Rotation['prototype']['explain']>} x
+ * @param {string} unit '°' or ' rad'
+ */
+export function renderExplanation(box, x, unit) {
+  const angle = `${fmt(x.angle)}${unit}`;
+  const branch = {
+    identity: [
+      p('cos θ = 1 and sin θ = 0, so θ = 0 and R = I. ',
+        el('strong', {}, 'The axis is undefined: '), 'nothing moves, so every unit vector v is an axis and every pair [0, v] names the identity (the text after eq. 1.41).'),
+    ],
+    'half-turn': [
+      p('cos θ = −1 and sin θ = 0, so θ = π (180°). The antisymmetric part is zero and gives no axis. ',
+        'R is symmetric, and R = 2 v vᵀ − I (eq. 1.30), so the axis comes from the symmetric part:'),
+      eq('v vᵀ = (R + I) / 2 = ', matrixTable(x.symmetricHalf, '(R + I) / 2')),
+      p('v vᵀ fixes v only ', el('strong', {}, 'up to its sign'), `: v = ${tuple(x.axis)} and −v both work, so [π, v] and [π, −v] name the same R (eq. 1.32).`),
+    ],
+    general: [
+      p('−1 < cos θ < 1, the general branch: θ comes from cos θ and |sin θ| together, and v from sin θ · v:'),
+      eq(`θ = atan2(|sin θ · v|, cos θ) = ${angle},   v = (sin θ · v) / sin θ = ${tuple(x.axis)}`),
+      p('Since sin θ · v = sin(−θ) · (−v) (eq. 1.39), the pair [−θ, −v] names the same R: every rotation other than the identity has two pairs (eq. 1.41).'),
+    ],
+  }[x.kind];
+
+  fill(box, el('ol', { class: 'steps' },
+    step('1. The matrix', p('Start from the rotation matrix R (rows as shown):'), eq('R = ', matrixTable(x.matrix, 'R'))),
+    step('2. Trace → cos θ (eq. 1.40)',
+      p('Every term of Rodrigues\' formula contributes to the diagonal, and trace R = 1 + 2 cos θ:'),
+      eq(`trace R = ${fmt(x.trace)},   cos θ = (trace R − 1) / 2 = ${fmt(x.cosFromTrace)}`),
+      p(el('small', {}, 'rotcalc does not compute θ as arccos of this: near θ = 0 and θ = π the arccos loses about half the digits. It uses θ = 2 atan2(|u|, w) of the quaternion, which keeps them all.'))),
+    step('3. Antisymmetric part → sin θ · v (eqs. 1.35–1.38)',
+      p('The symmetric terms cancel in R − Rᵀ, which leaves 2 sin θ [v]×:'),
+      eq('R − Rᵀ = ', matrixTable(x.antisymmetric, 'R minus R transposed')),
+      eq(`sin θ · v = ½ (r₃₂ − r₂₃, r₁₃ − r₃₁, r₂₁ − r₁₂) = ${tuple(x.sinAxis)},   |sin θ| = ${fmt(x.sinNorm)}`)),
+    step(`4. Which branch applies: ${{ identity: 'θ = 0', 'half-turn': 'θ = π', general: 'general' }[x.kind]}`, ...branch),
+    step('5. Back to R: Rodrigues\' formula (eq. 1.18)',
+      p(`R = [v]∥ + cos θ [v]⊥ + sin θ [v]×, with θ = ${angle}, cos θ = ${fmt(x.cosAngle)}, sin θ = ${fmt(x.sinAngle)} and v = ${tuple(x.axis)}:`),
+      el('div', { class: 'eq-row' },
+        eq('[v]∥ = v vᵀ = ', matrixTable(x.parallel, 'v parallel')),
+        eq('[v]⊥ = I − v vᵀ = ', matrixTable(x.perpendicular, 'v perpendicular')),
+        eq('[v]× = ', matrixTable(x.cross, 'v cross'))),
+      eq('[v]∥ + cos θ [v]⊥ + sin θ [v]× = ', matrixTable(x.rodrigues, 'Rodrigues sum')),
+      p('which is R again.')),
+    step('6. The exponential map (eqs. 1.42–1.54)',
+      p(`The Euler vector e = θ v = ${tuple(x.rotationVector)}${unit === '°' ? ' (degrees)' : ''} and its cross-product matrix (radians):`),
+      eq('[e]× = ', matrixTable(x.rotationVectorHat, 'e cross')),
+      p('The power series of exp([e]×) folds into sines and cosines (eqs. 1.48–1.53):'),
+      eq('exp([e]×) = I + sin θ [v]× + (1 − cos θ) [v]×² = ', matrixTable(x.exponential, 'matrix exponential')),
+      p('the same R: the rotation vector and the angle-axis pair describe one rotation.'))));
+}

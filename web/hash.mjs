@@ -1,0 +1,110 @@
+// The page state in the URL hash, so a link reproduces the view. The hash of
+// a link is someone else's text: it is read as data only. Every key is
+// checked against a fixed list, enumerations against their allowed values,
+// numbers through the shared parser, free texts are length-limited and only
+// ever become an input's value. Nothing from it reaches innerHTML, a URL, a
+// selector or an event handler; what cannot be read is reported and ignored.
+import { parseNumbers } from '../src/js/parse.mjs';
+
+const SEQUENCES = ['xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'zyx', 'xyx', 'xzx', 'yxy', 'yzy', 'zxz', 'zyz'];
+export const KINDS = ['quaternion', 'matrix', 'angleAxis', 'rotationVector', 'euler', 'mrp', 'rodrigues'];
+export const COUNTS = { quaternion: 4, matrix: 9, angleAxis: 4, rotationVector: 3, euler: 3, mrp: 3, rodrigues: 3 };
+export const OPERAND_KINDS = ['auto', ...KINDS];
+const DIGITS = ['3', '4', '5', '6', '7', '8', '9', '10', '11', '12', '13', '14', '15', '16', '17', 'full'];
+
+const ENUMS = {
+  units: ['rad', 'deg'],
+  order: ['wxyz', 'xyzw'],
+  digits: DIGITS,
+  theme: ['auto', 'light', 'dark'],
+  src: KINDS,
+  seq: [...SEQUENCES.map((s) => s.toUpperCase()), ...SEQUENCES],
+  ak: OPERAND_KINDS,
+  bk: OPERAND_KINDS,
+  view: ['main', 'slerp'],
+  explain: ['0', '1'],
+};
+const TEXTS = ['a', 'b', 'v', 'from', 'to'];
+const MAX_TEXT = 400;
+const MAX_HASH = 4000;
+
+const shown = (text) => JSON.stringify(text.length > 30 ? `${text.slice(0, 29)}…` : text);
+
+/**
+ * Read a location.hash. Returns the recognised settings and, for anything
+ * else, a list of plain-text problems (for textContent only).
+ * @returns {{ settings: Record<string, any>, problems: string[] }}
+ */
+export function decodeHash(hash) {
+  const settings = {};
+  const problems = [];
+  let text = typeof hash === 'string' ? hash.replace(/^#/, '') : '';
+  if (text === '') return { settings, problems };
+  if (text.length > MAX_HASH) {
+    problems.push(`the link's state is too long (${text.length} characters); ignored`);
+    return { settings, problems };
+  }
+  let params;
+  try {
+    params = new URLSearchParams(text);
+  } catch {
+    problems.push('the link\'s state could not be read; ignored');
+    return { settings, problems };
+  }
+  const seen = new Set();
+  for (const [key, value] of params) {
+    if (seen.has(key)) {
+      problems.push(`${shown(key)} appears twice in the link; the first is used`);
+      continue;
+    }
+    seen.add(key);
+    if (Object.hasOwn(ENUMS, key)) {
+      if (ENUMS[key].includes(value)) settings[key] = value;
+      else problems.push(`${shown(key)} = ${shown(value)} is not one of ${ENUMS[key].slice(0, 6).join(', ')}${ENUMS[key].length > 6 ? ', …' : ''}`);
+    } else if (TEXTS.includes(key)) {
+      if (value.length <= MAX_TEXT) settings[key] = value;
+      else problems.push(`${shown(key)} is longer than ${MAX_TEXT} characters; ignored`);
+    } else if (key === 'in') {
+      try {
+        const { values } = parseNumbers(value);
+        settings.in = values;
+      } catch (e) {
+        problems.push(`the rotation in the link could not be read: ${e.message}`);
+      }
+    } else if (key === 't') {
+      const t = /^[0-9.]+$/.test(value) ? Number(value) : NaN;
+      if (t >= 0 && t <= 1) settings.t = t;
+      else problems.push(`t = ${shown(value)} is not a number from 0 to 1`);
+    } else if (key === 'cam') {
+      try {
+        const { values } = parseNumbers(value);
+        if (values.length === 2) settings.cam = values;
+        else throw new Error('two numbers expected');
+      } catch {
+        problems.push(`cam = ${shown(value)} is not two angles`);
+      }
+    } else {
+      problems.push(`unknown part ${shown(key)} in the link; ignored`);
+    }
+  }
+  if (settings.in && !settings.src) {
+    problems.push('the link gives numbers but not which representation (src); ignored');
+    delete settings.in;
+  } else if (settings.in && settings.in.length !== COUNTS[settings.src]) {
+    problems.push(`a ${settings.src} takes ${COUNTS[settings.src]} numbers, the link gives ${settings.in.length}; ignored`);
+    delete settings.in;
+  }
+  return { settings, problems };
+}
+
+/** The hash for a state (keys in a fixed order; numbers at full precision). */
+export function encodeHash(s) {
+  const p = new URLSearchParams();
+  p.set('src', s.src);
+  p.set('in', s.in.map((x) => (x === 0 ? '0' : String(x))).join(','));
+  for (const key of ['units', 'order', 'digits', 'seq', 'theme', 'view', 'explain']) p.set(key, String(s[key]));
+  for (const key of ['a', 'ak', 'b', 'bk', 'v', 'from', 'to']) if (s[key] !== undefined && s[key] !== '') p.set(key, s[key]);
+  p.set('t', String(s.t));
+  if (s.cam) p.set('cam', s.cam.map(String).join(','));
+  return `#${p.toString()}`;
+}
