@@ -697,6 +697,7 @@ async function copy(value, done) {
 
 async function main() {
   ({ Rotation } = await init());
+  performance.mark('rotcalc:module-ready');
   has = featureFlags();
   panels.mrp.hidden = !has.mrp;
   panels.rodrigues.hidden = !has.rodrigues;

@@ -64,6 +64,12 @@ export class View3D {
   }
 
   draw() {
+    const t0 = performance.now();
+    this.#paint();
+    this.canvas.dataset.drawMs = (performance.now() - t0).toFixed(3); // read by scripts/page-budget
+  }
+
+  #paint() {
     const { canvas } = this;
     const ratio = window.devicePixelRatio || 1;
     const size = canvas.clientWidth || 300;
