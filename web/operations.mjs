@@ -142,7 +142,7 @@ export function setupOperations(page) {
       vError.textContent = '';
       $('#op-v').removeAttribute('aria-invalid');
       $('#op-apply').textContent = A
-        ? `A v = (${list(A.apply(v))});  passive reading, v in A's frame: Aᵀ v = (${list(A.inverse().apply(v))})`
+        ? `A v = (${list(A.apply(v))}); passive reading, v in A's frame: Aᵀ v = (${list(A.inverse().apply(v))})`
         : '—';
     } catch (e) {
       vError.textContent = e.message;

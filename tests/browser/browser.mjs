@@ -20,12 +20,25 @@ export async function openBrowser() {
   };
 }
 
-/** A page that records console errors and uncaught exceptions. */
-export async function newPage(browser, url) {
-  const page = await browser.newPage();
-  const problems = [];
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+/**
+ * Record console errors, uncaught exceptions and dialogs (alert/confirm:
+ * a sign of injected script) of a page into `problems`.
+ */
+export function watch(page, problems) {
+  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(`console ${m.type()}: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`exception: ${e.message}`));
+  page.on('dialog', (d) => {
+    problems.push(`dialog: ${d.message()}`);
+    d.dismiss().catch(() => {});
+  });
+  return page;
+}
+
+/** A page that records console errors and uncaught exceptions. */
+export async function newPage(browser, url, { context } = {}) {
+  const page = await (context ?? browser).newPage();
+  const problems = [];
+  watch(page, problems);
   await page.goto(url);
   await page.waitForSelector('body[data-ready="true"]');
   return { page, problems };
