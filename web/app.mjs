@@ -213,7 +213,13 @@ function render({ keepSource = true } = {}) {
   renderRoundTrips(r);
   renderCode(r);
   if (state.explain === '1') renderExplanation($('#explain-body'), r.explain({ degrees: degrees() }), unit());
-  ops?.update(); // operands typed in page units follow a unit switch; also redraws the view
+  changed();
+}
+
+/** After a change of convention: the operands are read in the page's units and order too. */
+function settingsChanged(options) {
+  render(options);
+  ops?.update();
 }
 
 function renderQuaternionNotes(r) {
@@ -613,13 +619,12 @@ function wire() {
   $('#euler-seq').addEventListener('change', (e) => {
     state.seq = e.target.value;
     labelAll();
-    render({ keepSource: state.source !== 'euler' });
-    if (state.source === 'euler') render({ keepSource: false });
+    settingsChanged({ keepSource: state.source !== 'euler' });
   });
   $('#units').addEventListener('change', (e) => {
     state.units = e.target.value;
     labelAll();
-    render({ keepSource: !ANGLED.has(state.source) });
+    settingsChanged({ keepSource: !ANGLED.has(state.source) });
   });
   $('#order').addEventListener('change', (e) => {
     const before = scalarFirst();
@@ -631,18 +636,18 @@ function wire() {
       fields(panels.quaternion).forEach((input, i) => { input.value = String(state.input[i]); });
       state.rotation = fromValues('quaternion', state.input);
     }
-    render();
+    settingsChanged();
   });
   $('#digits').addEventListener('change', (e) => {
     state.digits = e.target.value;
     if (state.digits !== 'full') previousDigits = state.digits;
     labelAll();
-    render({ keepSource: true });
+    settingsChanged({ keepSource: true });
   });
   $('#full-precision').addEventListener('click', () => {
     state.digits = state.digits === 'full' ? previousDigits : 'full';
     labelAll();
-    render({ keepSource: false });
+    settingsChanged({ keepSource: false });
   });
   $('#theme').addEventListener('change', (e) => {
     state.theme = e.target.value;

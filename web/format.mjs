@@ -1,6 +1,6 @@
 // Number formatting and DOM building for the page. No maths: these only turn
-// numbers the facade returned into text, and text into elements (never
-// through innerHTML, so no string from a link or a paste becomes markup).
+// numbers the facade returned into text, and text into elements: text is
+// never parsed as HTML, so no string from a link or a paste becomes markup.
 
 /** Significant digits shown; 'full' shows the shortest text that reads back to the same double. */
 export const display = { digits: 6 };

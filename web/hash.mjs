@@ -2,8 +2,9 @@
 // a link is someone else's text: it is read as data only. Every key is
 // checked against a fixed list, enumerations against their allowed values,
 // numbers through the shared parser, free texts are length-limited and only
-// ever become an input's value. Nothing from it reaches innerHTML, a URL, a
-// selector or an event handler; what cannot be read is reported and ignored.
+// ever become an input's value. Nothing from it is parsed as HTML or used as
+// a URL, a selector or an event handler; what cannot be read is reported
+// (as text) and ignored.
 import { parseNumbers } from '../src/js/parse.mjs';
 
 const SEQUENCES = ['xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'zyx', 'xyx', 'xzx', 'yxy', 'yzy', 'zxz', 'zyz'];

@@ -579,6 +579,15 @@ test('keyboard only: Tab reaches every control, arrows orbit the 3D view', async
   await page.locator('#copy-link').focus();
   await page.keyboard.press('Enter');
   assert.match(await page.evaluate(() => location.hash), /cam=35%2C25/);
+  // Dragging orbits too: 40 px left and 20 px down turn the camera by (-20, +10) degrees.
+  await page.locator('#view').scrollIntoViewIfNeeded();
+  const box = await page.locator('#view').boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 40, box.y + box.height / 2 + 20, { steps: 4 });
+  await page.mouse.up();
+  await page.locator('#copy-link').click();
+  assert.match(await page.evaluate(() => location.hash), /cam=15%2C35/);
   // The explain view opens and closes from the keyboard.
   await page.locator('#explain summary').focus();
   await page.keyboard.press('Enter');
@@ -633,6 +642,18 @@ test('no network once loaded, 360 px wide, light and dark screenshots', async ()
     return out;
   });
   assert.notEqual(colours[0], colours[1]);
+});
+
+test('the page code has no way to turn text into markup or code', async () => {
+  // Static guarantee behind the hostile-link test: no innerHTML and friends anywhere in web/.
+  const { readdirSync, readFileSync } = await import('node:fs');
+  const web = join(root, 'web');
+  for (const file of readdirSync(web).filter((f) => /\.(mjs|js|html)$/.test(f))) {
+    const source = readFileSync(join(web, file), 'utf8');
+    for (const sink of ['innerHTML', 'outerHTML', 'insertAdjacentHTML', 'document.write', 'eval(', 'new Function', 'setAttribute(\'on', 'javascript:']) {
+      assert.ok(!source.includes(sink), `${file} uses ${sink}`);
+    }
+  }
 });
 
 test('the whole run had no console error, uncaught exception or dialog', () => {
