@@ -23,6 +23,7 @@ const ENUMS = {
   ak: OPERAND_KINDS,
   bk: OPERAND_KINDS,
   view: ['main', 'slerp'],
+  tol: ['1e-9', '1e-6', '1e-4', '1e-3', '1e-2'],
   explain: ['0', '1'],
 };
 const TEXTS = ['a', 'b', 'v', 'from', 'to'];
@@ -103,7 +104,7 @@ export function encodeHash(s) {
   const p = new URLSearchParams();
   p.set('src', s.src);
   p.set('in', s.in.map((x) => (x === 0 ? '0' : String(x))).join(','));
-  for (const key of ['units', 'order', 'digits', 'seq', 'theme', 'view', 'explain']) p.set(key, String(s[key]));
+  for (const key of ['units', 'order', 'digits', 'seq', 'theme', 'tol', 'view', 'explain']) p.set(key, String(s[key]));
   for (const key of ['a', 'ak', 'b', 'bk', 'v', 'from', 'to']) if (s[key] !== undefined && s[key] !== '') p.set(key, s[key]);
   p.set('t', String(s.t));
   if (s.cam) p.set('cam', s.cam.map(String).join(','));

@@ -376,6 +376,7 @@ test('the permalink holds the whole state and round-trips', async () => {
   await page.locator('input[name="order"][value="xyzw"]').check();
   await page.locator('#digits').selectOption('4');
   await page.locator('#theme').selectOption('dark');
+  await page.locator('#tolerance').selectOption('1e-3');
   await page.locator('#euler-seq').selectOption('xzx');
   await type('euler', [10, 20, 30]);
   await page.locator('#explain summary').click();
@@ -386,7 +387,7 @@ test('the permalink holds the whole state and round-trips', async () => {
   await page.keyboard.press('ArrowLeft');
   await page.locator('#copy-link').click();
   const href = await page.evaluate(() => location.href);
-  assert.match(href, /#src=euler&in=10%2C20%2C30&units=deg&order=xyzw&digits=4&seq=xzx&theme=dark&view=main&explain=1/);
+  assert.match(href, /#src=euler&in=10%2C20%2C30&units=deg&order=xyzw&digits=4&seq=xzx&theme=dark&tol=1e-3&view=main&explain=1/);
   const snapshot = (p) => p.evaluate(() => ({
     fields: [...document.querySelectorAll('input[data-field], [data-op-text], #op-v, #op-from, #op-to, #op-t')].map((i) => i.value),
     selects: [...document.querySelectorAll('select')].map((s) => s.value),
