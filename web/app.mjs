@@ -87,6 +87,7 @@ function pageMessage(error) {
     .replace(/^Rotation\.\w+: /, '')
     .replace(/; pass \{ orthonormalize: true \} for the nearest rotation/, '')
     .replace(/: \[[\s\S]*\]$/, '')
+    .replace(/; Rotation\([^)]*\)$/, '')
     .replace(/^m is not a rotation matrix/, 'not a rotation matrix');
 }
 
