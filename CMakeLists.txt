@@ -31,6 +31,12 @@ add_library(rotcalc_core STATIC
   src/core/rotation_vector.cpp
   src/core/euler.cpp
   src/core/batch.cpp
+  src/core/mrp.cpp
+  src/core/interpolation.cpp
+  src/core/mean.cpp
+  src/core/align.cpp
+  src/core/random.cpp
+  src/core/lie.cpp
   src/core/explain.cpp)
 target_include_directories(rotcalc_core PUBLIC src)
 target_link_libraries(rotcalc_core PUBLIC ${EIGEN_TARGET})
@@ -68,6 +74,11 @@ else()
       tests/native/test_chapter.cpp
       tests/native/test_euler.cpp
       tests/native/test_batch.cpp
+      tests/native/test_mrp.cpp
+      tests/native/test_operations.cpp
+      tests/native/test_align.cpp
+      tests/native/test_random.cpp
+      tests/native/test_lie.cpp
       tests/native/test_explain.cpp)
     target_link_libraries(rotcalc_native_tests PRIVATE rotcalc_core GTest::gtest_main)
     if(ROTCALC_SANITIZE)
