@@ -328,6 +328,9 @@ function changed() {
       arcs: angle === 0 ? [] : [{ at: (t) => Rotation.fromAngleAxis(angle * t, axis), style: 'main' }],
     });
   }
+  $('#view-mode').textContent = scene
+    ? `Showing the interpolation: A (x, y, z with ᴬ) and B (ᴮ) dashed, the rotation at t = ${fmt(state.t, 3)} solid, and the path between them.`
+    : 'Showing the calculator\'s rotation.';
   const shown = scene ? scene.frames[2].rotation : r;
   const [x, y, z] = [[1, 0, 0], [0, 1, 0], [0, 0, 1]].map((e) => list(shown.apply(e)));
   $('#view-desc').textContent = `${scene ? 'Interpolated' : 'Rotated'} frame: x′ = (${x}), y′ = (${y}), z′ = (${z}).`;
@@ -401,7 +404,7 @@ function useNearest() {
     if (has.nearest) {
       const n = Rotation.nearest(values, { degrees: true });
       rotation = n.rotation;
-      how = `, which turns some direction ${fmt(n.angle, 3)}° away from where the typed matrix sends it (‖R − M‖F = ${fmt(n.distance, 3)})`;
+      how = `: it is ${fmt(n.angle, 3)}° from what was typed (the largest angle between M x and R x over all directions x; ‖R − M‖F = ${fmt(n.distance, 3)})`;
     } else {
       rotation = Rotation.fromMatrix(values, { orthonormalize: true });
     }
@@ -412,7 +415,7 @@ function useNearest() {
   state.rotation = rotation;
   state.source = 'matrix';
   render({ keepSource: false });
-  matrixNote = `Replaced the typed matrix by the nearest rotation (orthogonal Procrustes)${how}.`;
+  matrixNote = `Replaced the typed matrix M by the nearest rotation R (orthogonal Procrustes)${how}.`;
   renderMatrixNotes();
   text(panels.matrix, '[data-diagnostics]', '');
   $('#use-nearest').hidden = true;

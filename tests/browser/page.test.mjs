@@ -197,8 +197,8 @@ test('diagnostics: det and orthogonality, reject with reason, nearest rotation, 
   close(await read('matrix'), [1, 0, 0, 0, 1, 0, 0, 0, 1]);
   close(await read('quaternion'), [1, 0, 0, 0]);
   const note = await textOf('#panel-matrix [data-nearest]');
-  assert.match(note, /Replaced the typed matrix by the nearest rotation/);
-  if (/turns some direction/.test(note)) assert.match(note, /2\.73°/);
+  assert.match(note, /Replaced the typed matrix M by the nearest rotation R/);
+  assert.match(note, /it is 2\.73° from what was typed/);
   assert.notDeepEqual(before, [1, 0, 0, 0]);
   assert.equal(await textOf('#panel-matrix [data-error]'), '');
   assert.ok(await page.locator('#use-nearest').isHidden());
