@@ -9,6 +9,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import vm from 'node:vm';
+import { gzipSync } from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 import { openBrowser, watch } from './browser.mjs';
 import { parseRotationText } from '../../src/js/parse.mjs';
@@ -611,6 +612,7 @@ test('keyboard only: Tab reaches every control, arrows orbit the 3D view', async
 test('no network once loaded, 360 px wide, light and dark screenshots', async () => {
   mkdirSync(SHOTS, { recursive: true });
   const requests = [];
+  const sizes = [];
   for (const [name, options] of [
     ['light', { viewport: { width: 1200, height: 900 }, colorScheme: 'light' }],
     ['dark', { viewport: { width: 1200, height: 900 }, colorScheme: 'dark' }],
@@ -620,6 +622,7 @@ test('no network once loaded, 360 px wide, light and dark screenshots', async ()
     const ctx = await env.browser.newContext(options);
     const p = watch(await ctx.newPage(), problems);
     p.on('request', (r) => requests.push(r.url()));
+    if (name === 'light') p.on('response', (r) => sizes.push(r.body().then((body) => gzipSync(body, { level: 9 }).length, () => 0)));
     await p.goto(`${env.url}web/`);
     await p.waitForSelector('body[data-ready="true"]');
     await ctx.setOffline(true);
@@ -636,6 +639,9 @@ test('no network once loaded, 360 px wide, light and dark screenshots', async ()
   }
   const outside = requests.filter((u) => !u.startsWith(env.url) && !u.startsWith('data:'));
   assert.deepEqual(outside, []);
+  // The size budget (deterministic, so a test; scripts/page-budget prints the breakdown).
+  const total = (await Promise.all(sizes)).reduce((a, b) => a + b, 0);
+  assert.ok(total <= 100 * 1024, `the page downloads ${total} bytes gzip, over the 100 KB budget`);
   // The themes really differ: the switch overrides the system.
   const colours = await page.evaluate(async () => {
     const bg = () => getComputedStyle(document.body).backgroundColor;
