@@ -36,6 +36,7 @@ const state = {
   a: '90°, 0, 0, 1', ak: 'angleAxis', b: '90°, 1, 0, 0', bk: 'angleAxis', v: '1, 0, 0', from: '1, 0, 0', to: '0, 1, 0',
 };
 let previousDigits = '6';
+let codeFormat = 'scipy'; // the snippet shown below the copy buttons
 let matrixNote = ''; // "replaced by the nearest rotation ..." until the next edit
 
 let Rotation;
@@ -308,7 +309,7 @@ function renderRoundTrips(r) {
 }
 
 function renderCode(r) {
-  $('#code-text').value = codeFor($('#code-format').value, { quaternion: r.toQuaternion(), matrix: r.toMatrix(), json: r.toJSON() });
+  $('#code-text').value = codeFor(codeFormat, { quaternion: r.toQuaternion(), matrix: r.toMatrix(), json: r.toJSON() });
 }
 
 // --------------------------------------------------------------- the 3D view
@@ -666,8 +667,14 @@ function wire() {
   });
   $('#use-nearest').addEventListener('click', useNearest);
   $('#paste-text').addEventListener('input', onPaste);
-  $('#code-format').addEventListener('change', () => renderCode(state.rotation));
-  $('#copy-code').addEventListener('click', () => copy($('#code-text').value, 'Copied.'));
+  for (const button of $$('#code-buttons button')) {
+    button.addEventListener('click', () => {
+      codeFormat = button.dataset.format;
+      for (const b of $$('#code-buttons button')) b.setAttribute('aria-pressed', String(b === button));
+      renderCode(state.rotation);
+      copy($('#code-text').value, `Copied as ${button.getAttribute('aria-label').replace(/^Copy as /, '')}.`);
+    });
+  }
   $('#copy-link').addEventListener('click', () => {
     writeHash();
     copy(location.href, 'Link copied: it holds the rotation and every setting.');
@@ -714,7 +721,9 @@ async function main() {
   const digits = $('#digits');
   for (let d = 3; d <= 17; ++d) digits.append(el('option', { value: String(d) }, String(d)));
   digits.append(el('option', { value: 'full' }, 'full'));
-  $('#code-format').append(...FORMATS.map((f) => el('option', { value: f.id }, f.label)));
+  $('#code-buttons').append(...FORMATS.map((f) => el('button', {
+    type: 'button', 'data-format': f.id, 'aria-label': `Copy as ${f.label}`, 'aria-pressed': String(f.id === codeFormat),
+  }, f.short)));
 
   state.rotation = Rotation.fromEuler('ZYX', [30, 20, 10], { degrees: true });
   state.source = 'euler';

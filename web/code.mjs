@@ -7,13 +7,13 @@ const n = (x) => (x === 0 ? '0' : String(x)); // no "-0"
 const join = (values) => values.map(n).join(', ');
 
 export const FORMATS = [
-  { id: 'scipy', label: 'SciPy (Python)' },
-  { id: 'eigen', label: 'Eigen (C++)' },
-  { id: 'three', label: 'three.js' },
-  { id: 'glmatrix', label: 'gl-matrix' },
-  { id: 'matlab', label: 'MATLAB' },
-  { id: 'ros', label: 'ROS (geometry_msgs/Quaternion, x y z w)' },
-  { id: 'json', label: 'JSON (rotcalc)' },
+  { id: 'scipy', short: 'SciPy', label: 'SciPy (Python)' },
+  { id: 'eigen', short: 'Eigen', label: 'Eigen (C++)' },
+  { id: 'three', short: 'three.js', label: 'three.js' },
+  { id: 'glmatrix', short: 'gl-matrix', label: 'gl-matrix' },
+  { id: 'matlab', short: 'MATLAB', label: 'MATLAB' },
+  { id: 'ros', short: 'ROS (x, y, z, w)', label: 'ROS (geometry_msgs/Quaternion, x, y, z, w)' },
+  { id: 'json', short: 'JSON', label: 'JSON (rotcalc)' },
 ];
 
 /**

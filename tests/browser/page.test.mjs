@@ -327,12 +327,16 @@ test('copy as code: every target, checked by its own syntax where a checker is a
   await fresh();
   await units('deg');
   await type('angleAxis', [123.4, 1, -2, 3]);
-  const options = await page.locator('#code-format option').evaluateAll((os) => os.map((o) => o.value));
+  const options = await page.locator('#code-buttons button').evaluateAll((bs) => bs.map((b) => b.dataset.format));
   assert.deepEqual(options, ['scipy', 'eigen', 'three', 'glmatrix', 'matlab', 'ros', 'json']);
   const code = {};
   for (const id of options) {
-    await page.locator('#code-format').selectOption(id);
+    // One click copies: the clipboard gets exactly the snippet shown.
+    await page.locator(`#code-buttons button[data-format="${id}"]`).click();
+    await page.waitForFunction(() => /^Copied as /.test(document.querySelector('#copy-status').textContent));
     code[id] = await page.locator('#code-text').inputValue();
+    assert.equal(await page.evaluate(() => navigator.clipboard.readText()), code[id], id);
+    await page.evaluate(() => { document.querySelector('#copy-status').textContent = ''; });
   }
   // JSON parses, and is rotcalc's own format: w, x, y, z at full precision.
   const json = JSON.parse(code.json);
@@ -363,12 +367,7 @@ test('copy as code: every target, checked by its own syntax where a checker is a
   assert.equal(ros.kind, 'quaternion');
   ros.values.forEach((c, i) => assert.ok(Math.abs(c - expected[i]) < 1e-15));
   assert.match(code.matlab, /q = quaternion\(/);
-  // The Copy button puts the text on the clipboard.
-  await page.locator('#code-format').selectOption('json');
-  await page.locator('#copy-code').click();
-  await page.waitForFunction(() => document.querySelector('#copy-status').textContent !== '');
-  assert.equal(await textOf('#copy-status'), 'Copied.');
-  assert.equal(await page.evaluate(() => navigator.clipboard.readText()), code.json);
+  assert.equal(await page.locator('#code-buttons button[aria-pressed="true"]').getAttribute('data-format'), 'json');
 });
 
 test('the permalink holds the whole state and round-trips', async () => {
