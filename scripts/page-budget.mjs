@@ -5,7 +5,9 @@
 //   update one keystroke -> every panel updated (the input handler, then a
 //          forced style and layout), median and 95th percentile (<= 5 ms)
 // Prints numbers; exits 1 only with --check and a budget exceeded.
+import http from 'node:http';
 import { gzipSync } from 'node:zlib';
+import os from 'node:os';
 import { parseArgs } from 'node:util';
 import { chromium } from 'playwright-core';
 import { startServer } from './serve.mjs';
@@ -84,7 +86,27 @@ try {
       }
       await context.close();
     }
-    report.first = { loads, medianMs: median(first), minMs: Math.min(...first), maxMs: Math.max(...first), moduleReadyMedianMs: median(module) };
+    // The same loads of an empty page with one inline module script: what this
+    // machine, at this moment, needs before any page code can run at all.
+    const blank = http.createServer((req, res) => {
+      res.writeHead(200, { 'content-type': 'text/html; charset=utf-8', 'cache-control': 'no-cache' });
+      res.end('<!doctype html><title>blank</title><script type="module">performance.mark("ran")</script>');
+    });
+    await new Promise((r) => blank.listen(0, '127.0.0.1', r));
+    const baseline = [];
+    for (let i = 0; i <= loads; ++i) {
+      const context = await browser.newContext();
+      const page = await context.newPage();
+      await page.goto(`http://127.0.0.1:${blank.address().port}/`);
+      await page.waitForFunction(() => performance.getEntriesByName('ran').length > 0);
+      if (i > 0) baseline.push(await page.evaluate(() => performance.getEntriesByName('ran')[0].startTime));
+      await context.close();
+    }
+    blank.close();
+    report.first = {
+      loads, medianMs: median(first), minMs: Math.min(...first), maxMs: Math.max(...first),
+      moduleReadyMedianMs: median(module), blankPageMedianMs: median(baseline),
+    };
 
     // Update: one keystroke in each panel, timed inside the page.
     const context = await browser.newContext();
@@ -163,6 +185,7 @@ if (opts.json) {
   if (report.first) {
     const f = report.first;
     console.log(`first:  median ${f.medianMs.toFixed(1)} ms navigation -> first result over ${f.loads} loads (min ${f.minMs.toFixed(1)}, max ${f.maxMs.toFixed(1)}; module ready at ${f.moduleReadyMedianMs.toFixed(1)} ms)   budget ${BUDGET.firstMs} ms: ${ok.first ? 'ok' : 'OVER'}`);
+    console.log(`        for scale: an empty page with one inline module script takes ${f.blankPageMedianMs.toFixed(1)} ms here (median); load average ${os.loadavg().map((x) => x.toFixed(2)).join(' ')}`);
   }
   if (report.update) {
     const u = report.update;
