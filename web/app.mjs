@@ -274,7 +274,7 @@ function renderEulerNotes(r) {
   if (euler.gimbalLock) {
     const f = r.eulerFamily(state.seq, d);
     const [a, , c] = [...state.seq];
-    warning.textContent = `Gimbal lock: β is at ${fmt(f.middle)}${unit()}, where the ${a} and ${c} rotations turn about the same line. ` +
+    warning.textContent = `Gimbal lock: β is at ${fmt(f.middle)}${unit()}, where the first (${a}) and the third (${c}) rotation turn about the same line. ` +
       `Only their ${f.fixed} is fixed, α ${f.coefficient > 0 ? '+' : '−'} γ = ${fmt(f.value)}${unit()}: ` +
       `every triple (α, ${fmt(f.middle)}, γ) with that ${f.fixed} is this same rotation, and a small change of the rotation can move α and γ a lot. ` +
       'The triple shown is one member of the family and reproduces the rotation exactly.';
@@ -299,7 +299,9 @@ function renderRoundTrips(r) {
       continue;
     }
     try {
-      const rebuilt = fromValues(kind, readFields(panel), { roundTrip: true });
+      // The digits as shown (no marking of fields: these are outputs).
+      const shown = fields(panel).map((input) => parseNumber(input.value));
+      const rebuilt = fromValues(kind, shown, { roundTrip: true });
       const angle = rebuilt.angleTo(r, { degrees: degrees() });
       check.textContent = `Round trip: rebuilt from the digits shown, ${fmt(angle, 2)}${unit()} from the input.`;
     } catch {
