@@ -221,7 +221,7 @@ function render({ keepSource = true } = {}) {
 /** After a change of convention: the operands are read in the page's units and order too. */
 function settingsChanged(options) {
   render(options);
-  ops?.update();
+  ops?.reset(); // also relabels "quaternion (w, x, y, z)" and "Euler angles (ZYX)"
 }
 
 function renderQuaternionNotes(r) {
@@ -463,7 +463,7 @@ function onPaste() {
     const label = parsed.kind === 'quaternion'
       ? `quaternion [${parsed.scalarFirst === false ? 'x, y, z, w' : 'w, x, y, z'}]`
       : KIND_NAMES[parsed.kind];
-    read.textContent = `Read ${n} numbers (${FORMAT_NAMES[parsed.format] ?? parsed.format}) as a ${label}${units}.`;
+    read.textContent = `Read ${n} numbers (${FORMAT_NAMES[parsed.format] ?? parsed.format}) as: ${label}${units}.`;
     applyParsed(parsed.kind, parsed.values, parsed);
     return;
   }

@@ -244,7 +244,8 @@ export function parseRotationText(text, hint = {}) {
     if (hint.kind && hint.kind !== named.kind) {
       throw new SyntaxError(`the text holds a ${named.kind}, not a ${hint.kind}`);
     }
-    return parseRotationText(JSON.stringify(named.value), { scalarFirst: named.scalarFirst, ...hint, kind: named.kind });
+    // A key that names the order ("xyzw") is explicit in the text and wins over a hint.
+    return parseRotationText(JSON.stringify(named.value), { ...hint, scalarFirst: named.scalarFirst ?? hint.scalarFirst, kind: named.kind });
   }
   const parsed = parseNumbers(text);
   const n = parsed.values.length;

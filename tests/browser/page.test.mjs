@@ -298,7 +298,7 @@ test('the paste box reads every format and asks when the count is ambiguous', as
     close(await read('quaternion'), q, 5e-6, name);
     assert.ok(await isSource(kind), `${name}: ${kind} is the source`);
   }
-  assert.match(await textOf('#paste-read'), /as a angle-axis, in degrees. Converted to radians/);
+  assert.match(await textOf('#paste-read'), /as: angle-axis, in degrees. Converted to radians/);
   // Four plain numbers: which order? The page asks; x, y, z, w makes [0, 0, 0, 1] the identity.
   await page.locator('#paste-text').fill('0 0 0 1');
   assert.match(await textOf('#paste-read'), /Read 4 numbers .*Which is it\?/);

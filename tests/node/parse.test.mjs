@@ -133,3 +133,10 @@ test('a unit after the brackets applies to all; units rule out the unitless read
   // A hint still decides.
   assert.equal(read('90 deg 0 0 1', { kind: 'quaternion', scalarFirst: true }).kind, 'quaternion');
 });
+
+test('an order named in the text wins over the caller\'s hint', () => {
+  const r = read('{"xyzw": [0, 0, 0, 1]}', { kind: 'quaternion', scalarFirst: true });
+  assert.equal(r.scalarFirst, false);
+  assert.equal(read('{"quaternion": [1, 0, 0, 0]}', { kind: 'quaternion', scalarFirst: false }).scalarFirst, true);
+  assert.equal(read('{"matrix": [1, 0, 0, 0, 1, 0, 0, 0, 1]}', { scalarFirst: false }).kind, 'matrix');
+});
