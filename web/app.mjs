@@ -563,13 +563,11 @@ function writeHash() {
   if (location.hash !== lastHash) history.replaceState(null, '', lastHash);
 }
 
-/** Apply a link's state; returns false when there was none. */
+/** Apply a link's state; true when it set the rotation (and filled its panel). */
 function applyHash(hash) {
   const { settings, problems } = decodeHash(hash);
   const list = $('#link-problems');
   list.replaceChildren(...problems.map((p) => el('li', {}, `From the link: ${p}.`)));
-  const keys = Object.keys(settings);
-  if (keys.length === 0) return false;
   for (const key of ['units', 'order', 'digits', 'seq', 'theme', 'tol', 'view', 'explain', 'a', 'ak', 'b', 'bk', 'v', 'from', 'to', 't', 'cam']) {
     if (key in settings) state[key] = settings[key];
   }
@@ -580,22 +578,24 @@ function applyHash(hash) {
       state.source = settings.src;
       state.input = settings.in;
       fields(panels[settings.src]).forEach((input, i) => { input.value = String(settings.in[i]); });
+      return true;
     } catch (e) {
       list.append(el('li', {}, `From the link: the rotation was not used: ${pageMessage(e)}.`));
     }
   } else if (settings.src && panels[settings.src]?.hidden) {
     list.append(el('li', {}, `From the link: this build has no ${KIND_NAMES[settings.src]} panel; the rotation was not used.`));
   }
-  return true;
+  return false;
 }
 
 function loadFromHash() {
-  applyHash(location.hash);
+  // The source panel shows the numbers as the link gives them; without a
+  // rotation in the link it is rewritten in the (maybe new) conventions.
+  const filled = applyHash(location.hash);
   labelAll();
   $('#explain').open = state.explain === '1';
   view?.setCamera(state.cam[0], state.cam[1]);
-  render({ keepSource: true });
-  // The source panel shows the numbers as the link gives them.
+  render({ keepSource: filled });
   ops?.reset();
   lastHash = location.hash;
 }
@@ -732,7 +732,7 @@ async function main() {
   const fromLink = applyHash(location.hash);
   labelAll();
   $('#explain').open = state.explain === '1';
-  render({ keepSource: fromLink && state.input !== null });
+  render({ keepSource: fromLink });
   performance.mark('rotcalc:first-result');
 
   view = new View3D($('#view'), Rotation, (yaw, pitch) => {

@@ -404,9 +404,14 @@ test('the permalink holds the whole state and round-trips', async () => {
   assert.equal(original.source, 'euler');
   assert.deepEqual(original.radios, ['deg', 'xyzw']);
   await copy.close();
-  // Going back to the plain page address gives the defaults again.
+  // Going back to the plain page address gives the defaults again: ZYX (30, 20, 10) deg, in radians.
   await fresh();
   assert.deepEqual((await snapshot(page)).radios, ['rad', 'wxyz']);
+  close(await read('euler'), [30, 20, 10].map((d) => (d * PI) / 180));
+  // A link with settings only, opened on a live page: the same rotation in the new conventions.
+  await page.evaluate(() => { location.hash = 'units=deg'; });
+  await page.waitForFunction(() => document.querySelector('input[name="units"][value="deg"]').checked);
+  close(await read('euler'), [30, 20, 10]);
 });
 
 test('a hostile link injects nothing and the page keeps working', async () => {
