@@ -65,6 +65,17 @@ if(EMSCRIPTEN)
 else()
   option(ROTCALC_SANITIZE "Build the native tests with ASan and UBSan" ON)
   option(ROTCALC_TESTS "Build the native tests" ON)
+  # The accuracy report (scripts/accuracy): a Release build of the core,
+  # never sanitized, measured against a __float128 reference (libquadmath).
+  option(ROTCALC_ACCURACY "Build the accuracy harness tests/accuracy" OFF)
+  if(ROTCALC_ACCURACY)
+    if(ROTCALC_SANITIZE)
+      message(FATAL_ERROR "ROTCALC_ACCURACY measures the plain build: configure it with -DROTCALC_SANITIZE=OFF")
+    endif()
+    find_package(Threads REQUIRED)
+    add_executable(rotcalc_accuracy tests/accuracy/accuracy.cpp)
+    target_link_libraries(rotcalc_accuracy PRIVATE rotcalc_core quadmath Threads::Threads)
+  endif()
   if(ROTCALC_TESTS)
     enable_testing()
     find_package(GTest REQUIRED)
@@ -79,6 +90,7 @@ else()
       tests/native/test_align.cpp
       tests/native/test_random.cpp
       tests/native/test_lie.cpp
+      tests/native/test_regressions.cpp
       tests/native/test_explain.cpp)
     target_link_libraries(rotcalc_native_tests PRIVATE rotcalc_core GTest::gtest_main)
     if(ROTCALC_SANITIZE)
