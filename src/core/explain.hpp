@@ -19,23 +19,23 @@ namespace rotcalc {
 // computed from R as the chapter writes them, to be shown, not to be used.
 struct RotationExplanation {
   Matrix3 R = Matrix3::Identity();
-  double trace = 3.0;                            // trace R = 1 + 2 cos(theta)
-  double cos_from_trace = 1.0;                   // (trace R - 1) / 2, eq. 1.40
-  Matrix3 antisymmetric = Matrix3::Zero();       // R - R^T = 2 sin(theta) [v]x, eqs. 1.35-1.36
-  Vector3 sin_axis = Vector3::Zero();            // sin(theta) v = vee(R - R^T) / 2, eq. 1.38
-  double sin_norm = 0.0;                         // |sin(theta)| = |sin(theta) v|, eq. 1.38
-  Matrix3 symmetric_half = Matrix3::Identity();  // (R + I) / 2: = v v^T when theta = pi, eq. 1.30
-  AngleAxisKind kind = AngleAxisKind::identity;  // which branch of section 1.1.2 applies
-  double angle = 0.0;                            // theta in [0, pi]
-  Vector3 axis = Vector3::UnitX();               // v (any unit vector for the identity)
-  double cos_angle = 1.0, sin_angle = 0.0;       // cos(theta), sin(theta)
-  Matrix3 parallel = Matrix3::Zero();            // [v]|| = v v^T, eq. 1.7
-  Matrix3 perpendicular = Matrix3::Zero();       // [v]_|_ = I - v v^T, eq. 1.7
-  Matrix3 cross = Matrix3::Zero();               // [v]x, eq. 1.7
-  Matrix3 rodrigues = Matrix3::Identity();       // [v]|| + cos [v]_|_ + sin [v]x, eq. 1.18
-  Vector3 rotation_vector = Vector3::Zero();     // e = theta v, eq. 1.42
-  Matrix3 rotation_vector_hat = Matrix3::Zero(); // [e]x
-  Matrix3 exponential = Matrix3::Identity();     // exp([e]x) in closed form, eq. 1.54
+  double trace = 3.0;                             // trace R = 1 + 2 cos(theta)
+  double cos_from_trace = 1.0;                    // (trace R - 1) / 2, eq. 1.40
+  Matrix3 antisymmetric = Matrix3::Zero();        // R - R^T = 2 sin(theta) [v]x, eqs. 1.35-1.36
+  Vector3 sin_axis = Vector3::Zero();             // sin(theta) v = vee(R - R^T) / 2, eq. 1.38
+  double sin_norm = 0.0;                          // |sin(theta)| = |sin(theta) v|, eq. 1.38
+  Matrix3 symmetric_half = Matrix3::Identity();   // (R + I) / 2: = v v^T when theta = pi, eq. 1.30
+  AngleAxisKind kind = AngleAxisKind::identity;   // which branch of section 1.1.2 applies
+  double angle = 0.0;                             // theta in [0, pi]
+  Vector3 axis = Vector3::UnitX();                // v (any unit vector for the identity)
+  double cos_angle = 1.0, sin_angle = 0.0;        // cos(theta), sin(theta)
+  Matrix3 parallel = Matrix3::Zero();             // [v]|| = v v^T, eq. 1.7
+  Matrix3 perpendicular = Matrix3::Zero();        // [v]_|_ = I - v v^T, eq. 1.7
+  Matrix3 cross = Matrix3::Zero();                // [v]x, eq. 1.7
+  Matrix3 rodrigues = Matrix3::Identity();        // [v]|| + cos [v]_|_ + sin [v]x, eq. 1.18
+  Vector3 rotation_vector = Vector3::Zero();      // e = theta v, eq. 1.42
+  Matrix3 rotation_vector_hat = Matrix3::Zero();  // [e]x
+  Matrix3 exponential = Matrix3::Identity();      // exp([e]x) in closed form, eq. 1.54
 };
 
 RotationExplanation explain_rotation(const Quaternion& q);

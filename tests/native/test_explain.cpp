@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-
 #include <cmath>
 
 #include "core/angle_axis.hpp"
@@ -85,12 +84,12 @@ TEST(Explain, FlatLayout) {
   double out[explanation_doubles + 1];
   out[explanation_doubles] = 12345;  // must stay untouched
   explain_rotations(q, 1, pi / 180, out);
-  EXPECT_NEAR(out[9], 1.0, 4 * eps);          // trace
-  EXPECT_EQ(out[33], 2.0);                    // kind general
-  EXPECT_NEAR(out[34], 90.0, 1e-13);          // angle, degrees
-  EXPECT_NEAR(out[37], 1.0, 4 * eps);         // axis z
-  EXPECT_NEAR(out[78], 90.0, 1e-13);          // e_z, degrees
-  EXPECT_NEAR(out[88 + 8], 1.0, 4 * eps);     // exponential(2, 2)
+  EXPECT_NEAR(out[9], 1.0, 4 * eps);       // trace
+  EXPECT_EQ(out[33], 2.0);                 // kind general
+  EXPECT_NEAR(out[34], 90.0, 1e-13);       // angle, degrees
+  EXPECT_NEAR(out[37], 1.0, 4 * eps);      // axis z
+  EXPECT_NEAR(out[78], 90.0, 1e-13);       // e_z, degrees
+  EXPECT_NEAR(out[88 + 8], 1.0, 4 * eps);  // exponential(2, 2)
   EXPECT_EQ(out[explanation_doubles], 12345);
 }
 
@@ -141,13 +140,14 @@ TEST(EulerFamily, HandDerivedCases) {
   EXPECT_NEAR(f.value, 0.3, 1e-12);
   EXPECT_EQ(f.middle, pi);
   // Not locked: flagged so.
-  EXPECT_FALSE(euler_family(sequence("ZYX"), from_euler(sequence("ZYX"), 0.5, 0.4, 0.2)).gimbal_lock);
+  EXPECT_FALSE(
+      euler_family(sequence("ZYX"), from_euler(sequence("ZYX"), 0.5, 0.4, 0.2)).gimbal_lock);
 }
 
 TEST(EulerFamily, MovingAlongTheFamilyKeepsTheRotationInAll24Conventions) {
-  const char* names[] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy",
-                         "zxz", "zyz", "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX",
-                         "YXY", "YZY", "ZXZ", "ZYZ"};
+  const char* names[] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx",
+                         "yxy", "yzy", "zxz", "zyz", "XYZ", "XZY", "YXZ", "YZX",
+                         "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"};
   for (const char* n : names) {
     const EulerSequence s = sequence(n);
     const bool proper = s.axes[0] == s.axes[2];
