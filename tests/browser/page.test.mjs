@@ -447,10 +447,10 @@ test('a hostile link injects nothing and the page keeps working', async () => {
     const result = await p.evaluate(() => ({
       pwned: window.__pwned,
       injected: document.querySelectorAll('img, svg, iframe, object, embed').length,
-      scripts: document.querySelectorAll('script').length,
+      scripts: [...document.querySelectorAll('script')].map((e) => `${e.type} ${e.getAttribute('src') ?? ''}`.trim()),
       proto: ({}).polluted,
     }));
-    assert.deepEqual(result, { pwned: undefined, injected: 0, scripts: 1, proto: undefined }, hash);
+    assert.deepEqual(result, { pwned: undefined, injected: 0, scripts: ['importmap', 'module app.mjs'], proto: undefined }, hash);
     // Still a working calculator.
     await type('quaternion', [S, 0, 0, S], p);
     close(await read('matrix', p), [0, -1, 0, 1, 0, 0, 0, 0, 1], 5e-6, hash);
