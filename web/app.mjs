@@ -6,9 +6,6 @@ import { parseNumber, parseRotationText } from '../src/js/parse.mjs';
 import { display, el, fill, fmt, fmtNegated, list, tuple } from './format.mjs';
 import { FORMATS, codeFor } from './code.mjs';
 import { decodeHash, encodeHash, KINDS } from './hash.mjs';
-import { View3D } from './view3d.mjs';
-import { renderExplanation } from './explain.mjs';
-import { setupOperations } from './operations.mjs';
 
 const SEQUENCES = ['zyx', 'xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'xyx', 'xzx', 'yxy', 'yzy', 'zxz', 'zyz'];
 const ANGLED = new Set(['angleAxis', 'rotationVector', 'euler']);
@@ -43,6 +40,9 @@ let Rotation;
 let has;
 let view;
 let ops;
+// Loaded right after the first result (not needed to show the numbers):
+// the 3D view, the explain view and the operations.
+let renderExplanation = null;
 
 const degrees = () => state.units === 'deg';
 const unit = () => (degrees() ? '°' : ' rad');
@@ -214,8 +214,12 @@ function render({ keepSource = true } = {}) {
   renderEulerNotes(r);
   renderRoundTrips(r);
   renderCode(r);
-  if (state.explain === '1') renderExplanation($('#explain-body'), r.explain({ degrees: degrees() }), unit());
+  renderExplain();
   changed();
+}
+
+function renderExplain() {
+  if (state.explain === '1' && renderExplanation) renderExplanation($('#explain-body'), state.rotation.explain({ degrees: degrees() }), unit());
 }
 
 /** After a change of convention: the operands are read in the page's units and order too. */
@@ -659,7 +663,7 @@ function wire() {
   $('#theme').addEventListener('change', (e) => {
     state.theme = e.target.value;
     labelAll();
-    view.request();
+    view?.request();
     scheduleHash();
   });
   $('#tolerance').addEventListener('change', (e) => {
@@ -682,13 +686,13 @@ function wire() {
     copy(location.href, 'Link copied: it holds the rotation and every setting.');
   });
   $('#view-reset').addEventListener('click', () => {
-    view.setCamera(30, 20);
+    view?.setCamera(30, 20);
     state.cam = [30, 20];
     scheduleHash();
   });
   $('#explain').addEventListener('toggle', () => {
     state.explain = $('#explain').open ? '1' : '0';
-    if (state.explain === '1') renderExplanation($('#explain-body'), state.rotation.explain({ degrees: degrees() }), unit());
+    renderExplain();
     scheduleHash();
   });
   window.addEventListener('hashchange', () => {
@@ -734,7 +738,13 @@ async function main() {
   $('#explain').open = state.explain === '1';
   render({ keepSource: fromLink });
   performance.mark('rotcalc:first-result');
+  wire();
+  lastHash = location.hash;
 
+  const [{ View3D }, explain, { setupOperations }] = await Promise.all([
+    import('./view3d.mjs'), import('./explain.mjs'), import('./operations.mjs')]);
+  renderExplanation = explain.renderExplanation;
+  renderExplain();
   view = new View3D($('#view'), Rotation, (yaw, pitch) => {
     state.cam = [Math.round(yaw), Math.round(pitch)];
     scheduleHash();
@@ -749,8 +759,6 @@ async function main() {
       }))],
   });
   ops.reset();
-  wire();
-  lastHash = location.hash;
   $('#status').textContent = 'Ready. Edit any panel: the others follow.';
   document.body.dataset.ready = 'true';
 }
