@@ -4,7 +4,6 @@
 import { init } from '../src/js/index.mjs';
 import { parseNumber, parseRotationText } from '../src/js/parse.mjs';
 import { display, el, fill, fmt, fmtNegated, list, tuple } from './format.mjs';
-import { FORMATS, codeFor } from './code.mjs';
 import { decodeHash, encodeHash, KINDS } from './hash.mjs';
 
 const SEQUENCES = ['zyx', 'xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'xyx', 'xzx', 'yxy', 'yzy', 'zxz', 'zyz'];
@@ -43,6 +42,7 @@ let ops;
 // Loaded right after the first result (not needed to show the numbers):
 // the 3D view, the explain view and the operations.
 let renderExplanation = null;
+let codeFor = null; // copy as code
 
 const degrees = () => state.units === 'deg';
 const unit = () => (degrees() ? '°' : ' rad');
@@ -315,7 +315,7 @@ function renderRoundTrips(r) {
 }
 
 function renderCode(r) {
-  $('#code-text').value = codeFor(codeFormat, { quaternion: r.toQuaternion(), matrix: r.toMatrix(), json: r.toJSON() });
+  if (codeFor) $('#code-text').value = codeFor(codeFormat, { quaternion: r.toQuaternion(), matrix: r.toMatrix(), json: r.toJSON() });
 }
 
 // --------------------------------------------------------------- the 3D view
@@ -673,14 +673,6 @@ function wire() {
   });
   $('#use-nearest').addEventListener('click', useNearest);
   $('#paste-text').addEventListener('input', onPaste);
-  for (const button of $$('#code-buttons button')) {
-    button.addEventListener('click', () => {
-      codeFormat = button.dataset.format;
-      for (const b of $$('#code-buttons button')) b.setAttribute('aria-pressed', String(b === button));
-      renderCode(state.rotation);
-      copy($('#code-text').value, `Copied as ${button.getAttribute('aria-label').replace(/^Copy as /, '')}.`);
-    });
-  }
   $('#copy-link').addEventListener('click', () => {
     writeHash();
     copy(location.href, 'Link copied: it holds the rotation and every setting.');
@@ -698,6 +690,24 @@ function wire() {
   window.addEventListener('hashchange', () => {
     if (location.hash !== lastHash) loadFromHash();
   });
+}
+
+/** One button per target: a click shows the snippet and copies it. */
+function setupCode({ FORMATS, codeFor: forTarget }) {
+  codeFor = forTarget;
+  for (const f of FORMATS) {
+    const button = el('button', {
+      type: 'button', 'data-format': f.id, 'aria-label': `Copy as ${f.label}`, 'aria-pressed': String(f.id === codeFormat),
+    }, f.short);
+    button.addEventListener('click', () => {
+      codeFormat = f.id;
+      for (const b of $$('#code-buttons button')) b.setAttribute('aria-pressed', String(b === button));
+      renderCode(state.rotation);
+      copy($('#code-text').value, `Copied as ${f.label}.`);
+    });
+    $('#code-buttons').append(button);
+  }
+  renderCode(state.rotation);
 }
 
 async function copy(value, done) {
@@ -727,9 +737,6 @@ async function main() {
   const digits = $('#digits');
   for (let d = 3; d <= 17; ++d) digits.append(el('option', { value: String(d) }, String(d)));
   digits.append(el('option', { value: 'full' }, 'full'));
-  $('#code-buttons').append(...FORMATS.map((f) => el('button', {
-    type: 'button', 'data-format': f.id, 'aria-label': `Copy as ${f.label}`, 'aria-pressed': String(f.id === codeFormat),
-  }, f.short)));
 
   state.rotation = Rotation.fromEuler('ZYX', [30, 20, 10], { degrees: true });
   state.source = 'euler';
@@ -741,10 +748,11 @@ async function main() {
   wire();
   lastHash = location.hash;
 
-  const [{ View3D }, explain, { setupOperations }] = await Promise.all([
-    import('./view3d.mjs'), import('./explain.mjs'), import('./operations.mjs')]);
+  const [{ View3D }, explain, { setupOperations }, code] = await Promise.all([
+    import('./view3d.mjs'), import('./explain.mjs'), import('./operations.mjs'), import('./code.mjs')]);
   renderExplanation = explain.renderExplanation;
   renderExplain();
+  setupCode(code);
   view = new View3D($('#view'), Rotation, (yaw, pitch) => {
     state.cam = [Math.round(yaw), Math.round(pitch)];
     scheduleHash();
