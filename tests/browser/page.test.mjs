@@ -643,6 +643,9 @@ test('no network once loaded, 360 px wide, light and dark screenshots', async ()
   }
   const outside = requests.filter((u) => !u.startsWith(env.url) && !u.startsWith('data:'));
   assert.deepEqual(outside, []);
+  // The import map gives the page the streaming build, not the single-file one.
+  assert.ok(requests.includes(`${env.url}dist/web/rotcalc_wasm.wasm`));
+  assert.ok(!requests.includes(`${env.url}dist/rotcalc_wasm.mjs`));
   // The size budget (deterministic, so a test; scripts/page-budget prints the breakdown).
   const total = (await Promise.all(sizes)).reduce((a, b) => a + b, 0);
   assert.ok(total <= 100 * 1024, `the page downloads ${total} bytes gzip, over the 100 KB budget`);
