@@ -3,7 +3,7 @@
 // only moves numbers between fields, the facade and the text it shows.
 import { init } from '../src/js/index.mjs';
 import { parseNumber, parseRotationText } from '../src/js/parse.mjs';
-import { display, el, fill, fmt, fmtNegated, list, tuple } from './format.mjs';
+import { display, el, fill, fmt, fmtNegated, list } from './format.mjs';
 import { decodeHash, encodeHash, KINDS } from './hash.mjs';
 
 const SEQUENCES = ['zyx', 'xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'xyx', 'xzx', 'yxy', 'yzy', 'zxz', 'zyz'];
@@ -570,8 +570,8 @@ function writeHash() {
 /** Apply a link's state; true when it set the rotation (and filled its panel). */
 function applyHash(hash) {
   const { settings, problems } = decodeHash(hash);
-  const list = $('#link-problems');
-  list.replaceChildren(...problems.map((p) => el('li', {}, `From the link: ${p}.`)));
+  const problemList = $('#link-problems');
+  problemList.replaceChildren(...problems.map((p) => el('li', {}, `From the link: ${p}.`)));
   for (const key of ['units', 'order', 'digits', 'seq', 'theme', 'tol', 'view', 'explain', 'a', 'ak', 'b', 'bk', 'v', 'from', 'to', 't', 'cam']) {
     if (key in settings) state[key] = settings[key];
   }
@@ -584,10 +584,10 @@ function applyHash(hash) {
       fields(panels[settings.src]).forEach((input, i) => { input.value = String(settings.in[i]); });
       return true;
     } catch (e) {
-      list.append(el('li', {}, `From the link: the rotation was not used: ${pageMessage(e)}.`));
+      problemList.append(el('li', {}, `From the link: the rotation was not used: ${pageMessage(e)}.`));
     }
   } else if (settings.src && panels[settings.src]?.hidden) {
-    list.append(el('li', {}, `From the link: this build has no ${KIND_NAMES[settings.src]} panel; the rotation was not used.`));
+    problemList.append(el('li', {}, `From the link: this build has no ${KIND_NAMES[settings.src]} panel; the rotation was not used.`));
   }
   return false;
 }
