@@ -620,6 +620,13 @@ function featureFlags() {
     slerp: typeof r.slerp === 'function',
     twoVectors: typeof Rotation.fromTwoVectors === 'function',
     nearest: typeof Rotation.nearest === 'function',
+    applyMany: (() => {
+      try {
+        return Array.isArray(r.apply([[1, 0, 0], [0, 1, 0]])[0]);
+      } catch {
+        return false; // this facade applies one vector at a time
+      }
+    })(),
   };
 }
 

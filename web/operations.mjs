@@ -103,6 +103,17 @@ export function setupOperations(page) {
     return values;
   }
 
+  /** One vector, or several: "1 0 0; 0 1 0" or any list of 3k numbers. */
+  function readVectors(text) {
+    const { values } = parseNumbers(text);
+    if (values.length === 0 || values.length % 3 !== 0) {
+      throw new SyntaxError(`the vector takes 3 numbers (or 3 for each of several vectors), got ${values.length}`);
+    }
+    const out = [];
+    for (let i = 0; i < values.length; i += 3) out.push(values.slice(i, i + 3));
+    return out;
+  }
+
   function show(id, key, rotation) {
     results[key] = rotation;
     $(`#${id}`).textContent = rotation ? page.describe(rotation) : '—';
@@ -138,12 +149,18 @@ export function setupOperations(page) {
 
     const vError = $('#op-v-error');
     try {
-      const v = readVector(state.v, 'the vector');
+      const vectors = readVectors(state.v);
       vError.textContent = '';
       $('#op-v').removeAttribute('aria-invalid');
-      $('#op-apply').textContent = A
-        ? `A v = (${list(A.apply(v))}); passive reading, v in A's frame: Aᵀ v = (${list(A.inverse().apply(v))})`
-        : '—';
+      if (!A) {
+        $('#op-apply').textContent = '—';
+      } else if (vectors.length === 1 || !has.applyMany) {
+        const v = readVector(state.v, 'the vector');
+        $('#op-apply').textContent = `A v = (${list(A.apply(v))}); passive reading, v in A's frame: Aᵀ v = (${list(A.applyInverse ? A.applyInverse(v) : A.inverse().apply(v))})`;
+      } else {
+        // Several vectors (one per row or three numbers each): one facade call for all.
+        $('#op-apply').textContent = `A v for each: ${A.apply(vectors).map((w) => `(${list(w)})`).join(', ')}`;
+      }
     } catch (e) {
       vError.textContent = e.message;
       $('#op-v').setAttribute('aria-invalid', 'true');

@@ -261,7 +261,7 @@ test('every error message appears next to its field and clears', async () => {
   await a.fill('90°, 0, 0, 1');
   assert.equal(await textOf('#op-a [data-op-error]'), '');
   await page.locator('#op-v').fill('1 2');
-  assert.match(await textOf('#op-v-error'), /the vector takes 3 numbers, got 2/);
+  assert.match(await textOf('#op-v-error'), /the vector takes 3 numbers \(or 3 for each of several vectors\), got 2/);
   await page.locator('#op-v').fill('1 0 0');
   assert.equal(await textOf('#op-v-error'), '');
   if (await page.locator('#op-from').isEnabled()) {
@@ -485,6 +485,10 @@ test('operations: compose with the order written out, inverse, apply, angle, int
   assert.equal(await textOf('#op-angle'), '120°');
   // A rotates x to y; read passively, x in A's frame is -y.
   assert.match(await textOf('#op-apply'), /^A v = \(\S+, 1, 0\);\s+passive reading, v in A's frame: Aᵀ v = \(\S+, -1, 0\)$/);
+  // Several vectors at once: A takes x to y and y to -x.
+  await page.locator('#op-v').fill('1 0 0; 0 1 0');
+  assert.match(await textOf('#op-apply'), /^A v for each: \(\S+, 1, 0\), \(-1, \S+, 0\)$/);
+  await page.locator('#op-v').fill('1, 0, 0');
   // Any representation: A as a matrix, B as Euler angles in the page's sequence.
   await page.locator('#op-a [data-op-kind]').selectOption('matrix');
   await page.locator('#op-a [data-op-text]').fill('[[0, -1, 0], [1, 0, 0], [0, 0, 1]]');
