@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/atan2.hpp"
 #include "core/quaternion.hpp"
 
 namespace rotcalc {
@@ -77,16 +78,16 @@ EulerAngles euler_from_quaternion(const EulerSequence& seq, const Quaternion& q)
   const int first = extrinsic ? 0 : 2, third = extrinsic ? 2 : 0;
   EulerAngles out;
   Vector3& angle = out.angles;
-  const double cd = std::hypot(c, d), ab = std::hypot(a, b);
-  angle[1] = 2.0 * std::atan2(cd, ab);  // in [0, pi]
+  const double cd = stable_norm(c, d), ab = stable_norm(a, b);
+  angle[1] = 2.0 * fast_atan2(cd, ab);  // in [0, pi]
   out.gimbal_lock = std::abs(angle[1]) <= gimbal_lock_band || std::abs(angle[1] - pi) <= gimbal_lock_band;
 
   if (cd == 0.0) {  // middle angle exactly 0: only first + third is defined
     angle[2] = 0.0;
-    angle[0] = 2.0 * std::atan2(b, a);
+    angle[0] = 2.0 * fast_atan2(b, a);
   } else if (ab == 0.0) {  // middle angle exactly pi: only first - third is defined
     angle[2] = 0.0;
-    angle[0] = 2.0 * std::atan2(d, c) * (extrinsic ? -1.0 : 1.0);
+    angle[0] = 2.0 * fast_atan2(d, c) * (extrinsic ? -1.0 : 1.0);
   } else {
     // The outer angles are atan2(b, a) -+ atan2(d, c); each is taken as one
     // atan2 of the product (a + ib)(c -+ id), already in [-pi, pi]: adding
@@ -103,8 +104,8 @@ EulerAngles euler_from_quaternion(const EulerSequence& seq, const Quaternion& q)
       a *= 0x1p+600;
       b *= 0x1p+600;
     }
-    angle[first] = std::atan2(b * c - a * d, a * c + b * d);
-    angle[third] = std::atan2(b * c + a * d, a * c - b * d);
+    angle[first] = fast_atan2(b * c - a * d, a * c + b * d);
+    angle[third] = fast_atan2(b * c + a * d, a * c - b * d);
   }
   if (!symmetric) {
     angle[third] *= sign;

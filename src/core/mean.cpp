@@ -16,13 +16,19 @@ Status add_to_mean(MeanSums& sums, const Quaternion& q, double w) {
   if (w > sums.scale) {  // rescale what is there to the new largest weight
     const double f = sums.scale / w;
     for (double& v : sums.m) v *= f;
+    for (double& v : sums.c) v *= f;
     sums.scale = w;
   }
   const double k = w / sums.scale;  // in (0, 1]
   const double c[4] = {q.w, q.x, q.y, q.z};
   int n = 0;
   for (int i = 0; i < 4; ++i)
-    for (int j = i; j < 4; ++j) sums.m[n++] += k * c[i] * c[j];
+    for (int j = i; j < 4; ++j, ++n) {  // Kahan: c holds what m lost
+      const double y = k * c[i] * c[j] - sums.c[n];
+      const double t = sums.m[n] + y;
+      sums.c[n] = (t - sums.m[n]) - y;
+      sums.m[n] = t;
+    }
   return Status::ok;
 }
 
@@ -31,7 +37,7 @@ Status chordal_mean(const MeanSums& sums, Quaternion& mean) {
   Eigen::Matrix4d M;
   int n = 0;
   for (int i = 0; i < 4; ++i)
-    for (int j = i; j < 4; ++j) M(i, j) = M(j, i) = sums.m[n++];
+    for (int j = i; j < 4; ++j, ++n) M(i, j) = M(j, i) = sums.m[n] - sums.c[n];
   // M is symmetric positive semi-definite (a non-negative sum of q q^T), so
   // its singular value decomposition is its eigendecomposition, and the
   // first right singular vector (singular values sorted, largest first) is

@@ -16,6 +16,10 @@ namespace rotcalc {
 struct MeanSums {
   double scale = 0.0;  // the largest weight so far; 0 until a positive weight arrives
   double m[10] = {};   // M's upper triangle, row by row: m00 m01 m02 m03 m11 m12 m13 m22 m23 m33
+  // Kahan compensations of m: 10^7 terms then add up to an ulp-level error
+  // instead of ~10^7 ulps (a mean of 10^5 copies of two rotations was off by
+  // 1.7e-12 rad without them).
+  double c[10] = {};
 };
 
 // Adds w q q^T. q must be unit; w finite and >= 0 (Status::non_finite,
