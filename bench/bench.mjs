@@ -5,7 +5,9 @@
 // Contestants: RotationArray (WASM); the single-value Rotation API in a
 // loop; three.js and gl-matrix loops written the fast way (objects reused,
 // no allocation per element); the same C++ kernels compiled natively
-// (build/bench/rotcalc_bench_native, reading the inputs this script writes).
+// (build/bench/rotcalc_bench_native, reading the inputs this script writes,
+// run task by task just before that task's JS contestants, so that all meet
+// about the same machine load).
 // Each prints ns per rotation: the median of REPS timed runs after WARM
 // warm-up runs, the contestants interleaved run by run, gc() (node
 // --expose-gc) before each run so one contestant's garbage is not collected
@@ -360,13 +362,13 @@ function maxAbsDiff(a, b) {
   return d;
 }
 
-function runNative(dir, n) {
+/** The native harness on one task (run just before that task's JS contestants). */
+function runNative(dir, n, task) {
   if (!existsSync(nativeBinary)) return null;
-  const text = execFileSync(nativeBinary, [dir, String(n), String(REPS)], { encoding: 'utf8' });
-  return Object.fromEntries(text.trim().split('\n').map((line) => {
-    const [id, ns, checksum] = line.split(' ');
-    return [id, { ns: Number(ns), checksum: Number(checksum) }];
-  }));
+  const text = execFileSync(nativeBinary, [dir, String(n), String(REPS), task], { encoding: 'utf8' });
+  const [id, ns, checksum] = text.trim().split(' ');
+  if (id !== task) throw new Error(`bench: the native harness answered ${JSON.stringify(text)} for ${task}`);
+  return { ns: Number(ns), checksum: Number(checksum) };
 }
 
 const fmt = (x, digits = 1) => (x === undefined || x === null ? 'n/a' : x.toFixed(digits));
@@ -429,7 +431,6 @@ for (const n of SIZES) {
   const dir = `${root}build/bench/inputs-${n}`;
   mkdirSync(dir, { recursive: true });
   for (const key of ['q', 'q2', 'm', 'e', 'v']) writeFileSync(`${dir}/${key}.f64`, new Uint8Array(input[key].buffer));
-  const native = runNative(dir, n);
   const heapBefore = wasmHeapBytes();
   results[n] = {};
   console.log(`\n=== N = ${n.toExponential(0).replace('+', '')} (WASM heap ${heapBefore} bytes)`);
@@ -442,8 +443,9 @@ for (const n of SIZES) {
       outs[key] = new Float64Array(task.width * n);
       fns[key] = () => task[key](input, outs[key]);
     }
+    const native = runNative(dir, n, task.id);
     const ns = measure(fns, n);
-    if (native) ns.native = native[task.id].ns;
+    if (native) ns.native = native.ns;
     results[n][task.id] = ns;
     const reference = outs.RotationArray;
     const referenceMatrices = task.check ? task.check(reference) : reference;
@@ -457,7 +459,7 @@ for (const n of SIZES) {
       if (key === 'native') {
         let sum = 0;
         for (let k = 0; k < reference.length; ++k) sum += reference[k];
-        note = `checksum rel. diff ${(Math.abs(sum - native[task.id].checksum) / Math.max(1, Math.abs(sum))).toExponential(1)}`;
+        note = `checksum rel. diff ${(Math.abs(sum - native.checksum) / Math.max(1, Math.abs(sum))).toExponential(1)}`;
       } else if (key !== 'RotationArray') {
         note = maxAbsDiff(task.check ? task.check(outs[key]) : outs[key], referenceMatrices).toExponential(1) +
           (task.check ? ' (as matrices)' : '');

@@ -7,8 +7,10 @@
 // through a scratch buffer: that is the WASM boundary's cost, measured by
 // the comparison.
 //
-//   rotcalc_bench_native <input dir> <N> <repetitions>
-// prints one line per task: "<task> <median ns per rotation> <checksum>".
+//   rotcalc_bench_native <input dir> <N> <repetitions> [task]
+// prints one line per task (or for the one named): "<task> <median ns per
+// rotation> <checksum>". bench.mjs runs one task at a time, just before the
+// JS contestants of that task, so that all of them meet the same machine load.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -53,10 +55,11 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: %s <input dir> <N> <repetitions>\n", argv[0]);
+  if (argc != 4 && argc != 5) {
+    std::fprintf(stderr, "usage: %s <input dir> <N> <repetitions> [task]\n", argv[0]);
     return 2;
   }
+  const std::string only = argc == 5 ? argv[4] : "";
   const std::string dir = argv[1];
   const std::size_t n = std::strtoull(argv[2], nullptr, 10);
   const int reps = std::atoi(argv[3]);
@@ -129,6 +132,7 @@ int main(int argc, char** argv) {
   };
 
   for (const Task& task : tasks) {
+    if (!only.empty() && only != task.name) continue;
     for (int w = 0; w < 2; ++w) task.run();  // warm-up: page in, caches, branch predictors
     std::vector<double> ns;
     for (int r = 0; r < reps; ++r) {
