@@ -36,8 +36,8 @@ KIND (what VALUES are):
   auto                let the text say (9 numbers, a JSON object such as
                       {"quaternion": [...]}, a ROS orientation block)
 VALUES may be separate numbers or one quoted text in any format the calculator's
-paste box reads: plain, bracketed, NumPy array(...), MATLAB [a b; c d], JSON, ROS;
-numbers may carry deg, ° or rad. Negative numbers work as arguments.
+paste box reads: plain, bracketed, NumPy array(...), PyTorch tensor(...), MATLAB
+[a b; c d], JSON, ROS (a pose's orientation block); numbers may carry deg, ° or rad. Negative numbers work as arguments.
 
 TARGET (what to print; default all):
   quat, matrix, angle-axis, axis-angle, pairs (both angle-axis pairs), rotvec,
