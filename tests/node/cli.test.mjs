@@ -277,6 +277,14 @@ test('pasted formats go through the shared parser: NumPy, MATLAB, JSON, ROS, uni
   assertClose(c.rotation_vector, [0, 0, Math.PI / 2], 1e-15);
   assertClose(d.rotation_vector, [0, 0, Math.PI / 2], 1e-15);
   assertClose(e.rotation_vector, [0, 0, 90], 1e-13);
+  // A whole ROS pose (its position has x, y, z too) and a PyTorch tensor.
+  const pose = 'pose:\n  position:\n    x: 1.0\n    y: 2.0\n    z: 3.0\n  orientation:\n    x: 0.0\n    y: 0.0\n    z: 0.7071067811865476\n    w: 0.7071067811865476';
+  const [f, g] = await Promise.all([
+    json(['auto', pose, '--to', 'euler:ZYX', '-d']),
+    json(['quat', 'tensor([0.7071, 0.0000, 0.0000, 0.7071], dtype=torch.float64)', '--to', 'euler:ZYX', '-d']),
+  ]);
+  assertClose(f.euler_ZYX.angles, [90, 0, 0], 1e-13);
+  assertClose(g.euler_ZYX.angles, [90, 0, 0], 1e-13);
 });
 
 test('negative numbers are values, not options', async () => {
