@@ -5,6 +5,7 @@
 
 #include "core/atan2.hpp"
 #include "core/quaternion.hpp"
+#include "core/rotation_vector.hpp"
 
 namespace rotcalc {
 
@@ -20,12 +21,10 @@ Status quaternion_from_angle_axis(double angle, const Vector3& axis, Quaternion&
 }
 
 Matrix3 matrix_from_angle_axis(double angle, const Vector3& v) {
-  Matrix3 hat;
-  hat << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;  // [v]x, eq. 1.7
   // 1 - cos(theta) = 2 sin^2(theta/2), without cancellation for small theta.
   const double s = std::sin(0.5 * angle);
   return std::cos(angle) * Matrix3::Identity() + 2.0 * s * s * (v * v.transpose()) +
-         std::sin(angle) * hat;
+         std::sin(angle) * hat(v);  // [v]x, eq. 1.7
 }
 
 AngleAxis angle_axis_from_quaternion(const Quaternion& q) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/lie.hpp"
 #include "core/quaternion.hpp"
 #include "core/rotation_vector.hpp"
 
@@ -34,7 +35,7 @@ RotationExplanation explain_rotation(const Quaternion& q) {
   x.trace = R.trace();
   x.cos_from_trace = 0.5 * (x.trace - 1.0);
   x.antisymmetric = R - R.transpose();
-  x.sin_axis = 0.5 * Vector3(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+  x.sin_axis = vee(R);  // eq. 1.38: half the antisymmetric part
   x.sin_norm = stable_norm(x.sin_axis.x(), x.sin_axis.y(), x.sin_axis.z());
   x.symmetric_half = 0.5 * (R + Matrix3::Identity());
 

@@ -433,7 +433,7 @@ export class Rotation {
       const s = core.module.mean_accumulate(core.inAddress, weights === undefined ? 0 : wIndex * 8, m, sums * 8);
       if (s !== Status.ok) throw coreError(where, `weights[${start + core.errorIndex()}]`, s, weights);
     }
-    const result = sums + 16;
+    const result = sums + 24; // after the mean_sums_size (21) sums
     const s = core.module.mean_finish(sums * 8, result * 8);
     if (s !== Status.ok) throw new RangeError(`${where}: weights are all zero, so nothing is weighed`);
     return rotationAt(result);

@@ -2,8 +2,8 @@
 //
 // The fast path next to the single-value Rotation. It holds N canonical unit
 // quaternions [w, x, y, z] in one Float64Array (plain JS memory: nothing to
-// free) and runs the same flat core kernels as Rotation (src/core/batch.hpp,
-// the interpolation and mean kernels), on chunks copied through the core's
+// free) and runs the same flat core kernels as Rotation (src/core/batch.hpp),
+// on chunks copied through the core's
 // static scratch buffer: one call per chunk, so a call's cost is the copies
 // plus the kernel, and converting any number of rotations never grows the
 // WASM heap. Nothing is computed here; this file moves numbers and words
@@ -469,7 +469,12 @@ export class RotationArray {
     const bad = run(c, n, [A, B, T, { data: q, width: 4, output: true }],
       (a, count) => c.slerp(a[0], A.broadcast ? 0 : 4, a[1], B.broadcast ? 0 : 4,
         a[2], T.broadcast ? 0 : 1, count, a[3]));
-    if (bad) throw new RangeError(`${where}: t[${bad.index}] must be a finite number, got ${times[bad.index]}`);
+    if (bad) {
+      const tb = times[T.broadcast ? 0 : bad.index];
+      throw new RangeError(Number.isFinite(tb)
+        ? `${where}: t = ${tb} is too large to extrapolate (element ${bad.index})`
+        : `${where}: t[${bad.index}] must be a finite number, got ${tb}`);
+    }
     return new RotationArray(token, q);
   }
 
