@@ -1,8 +1,32 @@
 #include "fixtures.hpp"
 
+#include <gtest/gtest.h>
+
+#include "core/angle_axis.hpp"
+
 #include <random>
 
 namespace rotcalc::test {
+
+Quaternion quaternion_of(double angle, const Vector3& axis) {
+  Quaternion q;
+  EXPECT_EQ(quaternion_from_angle_axis(angle, axis, q), Status::ok);
+  return q;
+}
+
+std::vector<EulerSequence> all_euler_sequences() {
+  std::vector<EulerSequence> out;
+  for (int intrinsic = 0; intrinsic < 2; ++intrinsic)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        for (int c = 0; c < 3; ++c) {
+          EulerSequence s;
+          s.axes[0] = a, s.axes[1] = b, s.axes[2] = c;
+          s.intrinsic = intrinsic;
+          if (valid(s)) out.push_back(s);
+        }
+  return out;
+}
 
 double max_abs(const Matrix3& a, const Matrix3& b) { return (a - b).cwiseAbs().maxCoeff(); }
 

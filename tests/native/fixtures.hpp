@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/euler.hpp"
 #include "core/types.hpp"
 
 namespace rotcalc::test {
@@ -36,6 +37,13 @@ inline void PrintTo(const MatrixFixture& f, std::ostream* os) { *os << f.name; }
 
 constexpr double eps = 2.220446049250313e-16;
 constexpr double pi = 3.14159265358979323846;
+
+// The quaternion of [angle, axis], expecting the core to accept it.
+Quaternion quaternion_of(double angle, const Vector3& axis);
+inline Quaternion from(const Fixture& f) { return quaternion_of(f.angle, f.axis); }
+
+// All 24 Euler conventions: 12 sequences, each extrinsic and intrinsic.
+std::vector<EulerSequence> all_euler_sequences();
 
 // Largest |entry| difference.
 double max_abs(const Matrix3& a, const Matrix3& b);

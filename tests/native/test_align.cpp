@@ -17,11 +17,7 @@
 namespace rotcalc::test {
 namespace {
 
-Quaternion aa(double angle, const Vector3& axis) {
-  Quaternion q;
-  EXPECT_EQ(quaternion_from_angle_axis(angle, axis, q), Status::ok);
-  return q;
-}
+Quaternion aa(double angle, const Vector3& axis) { return quaternion_of(angle, axis); }
 
 // ---- rotation_between_vectors ----------------------------------------------
 

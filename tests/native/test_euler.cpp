@@ -22,19 +22,7 @@ Matrix3 elementary(int axis, double a) {  // the textbook Rx, Ry, Rz
   return R;
 }
 
-std::vector<EulerSequence> all_sequences() {
-  std::vector<EulerSequence> out;
-  for (int intrinsic = 0; intrinsic < 2; ++intrinsic)
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b)
-        for (int c = 0; c < 3; ++c) {
-          EulerSequence s;
-          s.axes[0] = a, s.axes[1] = b, s.axes[2] = c;
-          s.intrinsic = intrinsic;
-          if (valid(s)) out.push_back(s);
-        }
-  return out;
-}
+std::vector<EulerSequence> all_sequences() { return all_euler_sequences(); }
 
 std::string name(const EulerSequence& s) {
   std::string n;

@@ -12,11 +12,6 @@
 namespace rotcalc::test {
 namespace {
 
-Quaternion from(const Fixture& f) {
-  Quaternion q;
-  EXPECT_EQ(quaternion_from_angle_axis(f.angle, f.axis, q), Status::ok);
-  return q;
-}
 
 // Every property runs over every fixture inside one test: one ctest process
 // each (gtest_discover_tests), not one per fixture, keeps the suite fast.

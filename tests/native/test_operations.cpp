@@ -20,11 +20,7 @@
 namespace rotcalc::test {
 namespace {
 
-Quaternion aa(double angle, const Vector3& axis) {
-  Quaternion q;
-  EXPECT_EQ(quaternion_from_angle_axis(angle, axis, q), Status::ok);
-  return q;
-}
+Quaternion aa(double angle, const Vector3& axis) { return quaternion_of(angle, axis); }
 
 const Vector3 general = Vector3(1.0, -2.0, 3.0).normalized();
 const Vector3 other = Vector3(-0.3, 0.1, 0.9).normalized();
@@ -220,19 +216,7 @@ Matrix3 euler_matrix(const EulerSequence& s, const Vector3& a) {
   return s.intrinsic ? Matrix3(A * B * C) : Matrix3(C * B * A);
 }
 
-std::vector<EulerSequence> all_sequences() {
-  std::vector<EulerSequence> out;
-  for (int intrinsic = 0; intrinsic < 2; ++intrinsic)
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b)
-        for (int c = 0; c < 3; ++c) {
-          EulerSequence s;
-          s.axes[0] = a, s.axes[1] = b, s.axes[2] = c;
-          s.intrinsic = intrinsic;
-          if (valid(s)) out.push_back(s);
-        }
-  return out;
-}
+std::vector<EulerSequence> all_sequences() { return all_euler_sequences(); }
 
 TEST(EulerAlternative, ReproducesTheRotationInTheComplementaryRange) {
   std::mt19937_64 rng(5);

@@ -14,11 +14,6 @@
 namespace rotcalc::test {
 namespace {
 
-Quaternion from(const Fixture& f) {
-  Quaternion q;
-  EXPECT_EQ(quaternion_from_angle_axis(f.angle, f.axis, q), Status::ok);
-  return q;
-}
 
 double norm(const Quaternion& q) { return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z); }
 
