@@ -4,6 +4,7 @@
 
 #include "core/angle_axis.hpp"
 
+#include <cmath>
 #include <random>
 
 namespace rotcalc::test {
@@ -12,6 +13,15 @@ Quaternion quaternion_of(double angle, const Vector3& axis) {
   Quaternion q;
   EXPECT_EQ(quaternion_from_angle_axis(angle, axis, q), Status::ok);
   return q;
+}
+
+Matrix3 elementary(int axis, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  Matrix3 R;
+  if (axis == 0) R << 1, 0, 0, 0, c, -s, 0, s, c;
+  if (axis == 1) R << c, 0, s, 0, 1, 0, -s, 0, c;
+  if (axis == 2) R << c, -s, 0, s, c, 0, 0, 0, 1;
+  return R;
 }
 
 std::vector<EulerSequence> all_euler_sequences() {

@@ -42,6 +42,10 @@ constexpr double pi = 3.14159265358979323846;
 Quaternion quaternion_of(double angle, const Vector3& axis);
 inline Quaternion from(const Fixture& f) { return quaternion_of(f.angle, f.axis); }
 
+// The textbook elementary rotations Rx, Ry, Rz (axis 0, 1, 2), written out
+// independently of the core.
+Matrix3 elementary(int axis, double angle);
+
 // All 24 Euler conventions: 12 sequences, each extrinsic and intrinsic.
 std::vector<EulerSequence> all_euler_sequences();
 

@@ -13,15 +13,6 @@
 namespace rotcalc::test {
 namespace {
 
-Matrix3 elementary(int axis, double a) {  // the textbook Rx, Ry, Rz
-  const double c = std::cos(a), s = std::sin(a);
-  Matrix3 R;
-  if (axis == 0) R << 1, 0, 0, 0, c, -s, 0, s, c;
-  if (axis == 1) R << c, 0, s, 0, 1, 0, -s, 0, c;
-  if (axis == 2) R << c, -s, 0, s, c, 0, 0, 0, 1;
-  return R;
-}
-
 std::vector<EulerSequence> all_sequences() { return all_euler_sequences(); }
 
 std::string name(const EulerSequence& s) {

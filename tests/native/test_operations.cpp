@@ -201,15 +201,6 @@ TEST(Mean, Errors) {
 
 // ---- the second Euler solution ---------------------------------------------
 
-Matrix3 elementary(int axis, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  Matrix3 R;
-  if (axis == 0) R << 1, 0, 0, 0, c, -s, 0, s, c;
-  if (axis == 1) R << c, 0, s, 0, 1, 0, -s, 0, c;
-  if (axis == 2) R << c, -s, 0, s, c, 0, 0, 0, 1;
-  return R;
-}
-
 Matrix3 euler_matrix(const EulerSequence& s, const Vector3& a) {
   const Matrix3 A = elementary(s.axes[0], a[0]), B = elementary(s.axes[1], a[1]),
                 C = elementary(s.axes[2], a[2]);
