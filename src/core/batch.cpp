@@ -157,7 +157,7 @@ void to_rotation_vectors(const double* q, std::size_t n, double scale, double* o
 void to_euler(const EulerSequence& seq, const double* q, std::size_t n, double scale, double* out,
               double* gimbal_lock) {
   for (std::size_t i = 0; i < n; ++i) {
-    const EulerAngles e = euler_from_quaternion(seq, load(q + 4 * i));
+    const EulerAngles e = detail::euler_angles(seq, load(q + 4 * i));  // inline
     store3(e.angles, out + 3 * i);
     if (gimbal_lock) gimbal_lock[i] = e.gimbal_lock ? 1.0 : 0.0;
   }

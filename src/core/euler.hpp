@@ -1,6 +1,10 @@
 // Euler angles in all 12 sequences, each intrinsic or extrinsic (24 conventions).
 #pragma once
 
+#include <cmath>
+
+#include "core/atan2.hpp"
+#include "core/quaternion.hpp"
 #include "core/types.hpp"
 
 namespace rotcalc {
@@ -61,5 +65,89 @@ EulerAngles euler_from_quaternion(const EulerSequence& seq, const Quaternion& q)
 // returned unchanged. Inside the rest of the 1e-7 band the second solution
 // exists and is returned (gimbal_lock stays true).
 EulerAngles alternative_euler(const EulerSequence& seq, const EulerAngles& primary);
+
+namespace detail {
+// euler_from_quaternion's body, inline here for the flat kernel to_euler
+// (see ROTCALC_PER_ELEMENT in core/types.hpp): inlined, the sequence is
+// decoded once per batch instead of once per element (Euler angles in WASM:
+// 56 -> 47 ns per rotation). Other callers use the out-of-line
+// euler_from_quaternion, so the .wasm holds two copies, not one per caller.
+constexpr double euler_pi = 3.14159265358979323846;
+inline double euler_component(const Quaternion& q, int axis) {
+  return axis == 0 ? q.x : axis == 1 ? q.y : q.z;
+}
+inline double euler_wrap(double a) {  // into [-pi, pi]; a is within [-2 pi, 2 pi] here
+  if (a < -euler_pi) return a + 2.0 * euler_pi;
+  if (a > euler_pi) return a - 2.0 * euler_pi;
+  return a;
+}
+
+ROTCALC_PER_ELEMENT EulerAngles euler_angles(const EulerSequence& seq, const Quaternion& q) {
+  // The method is stated for extrinsic sequences; an intrinsic sequence is
+  // the extrinsic one with axes and angles reversed.
+  const bool extrinsic = !seq.intrinsic;
+  int i = extrinsic ? seq.axes[0] : seq.axes[2];
+  int j = seq.axes[1];
+  int k = extrinsic ? seq.axes[2] : seq.axes[0];
+  const bool symmetric = i == k;
+  if (symmetric) k = 3 - i - j;  // the axis the sequence does not use
+  const int sign = (i - j) * (j - k) * (k - i) / 2;  // +1 even permutation, -1 odd
+
+  double a, b, c, d;
+  if (symmetric) {
+    a = q.w;
+    b = euler_component(q, i);
+    c = euler_component(q, j);
+    d = euler_component(q, k) * sign;
+  } else {
+    // Tait-Bryan: rotate the quaternion by pi/2 about axis j, which maps the
+    // sequence to a proper one; the middle angle is shifted back by pi/2 below.
+    a = q.w - euler_component(q, j);
+    b = euler_component(q, i) + euler_component(q, k) * sign;
+    c = euler_component(q, j) + q.w;
+    d = euler_component(q, k) * sign - euler_component(q, i);
+  }
+
+  const int first = extrinsic ? 0 : 2, third = extrinsic ? 2 : 0;
+  EulerAngles out;
+  Vector3& angle = out.angles;
+  const double cd = stable_norm(c, d), ab = stable_norm(a, b);
+  angle[1] = 2.0 * fast_atan2(cd, ab);  // in [0, pi]
+  out.gimbal_lock =
+      std::abs(angle[1]) <= gimbal_lock_band || std::abs(angle[1] - euler_pi) <= gimbal_lock_band;
+
+  if (cd == 0.0) {  // middle angle exactly 0: only first + third is defined
+    angle[2] = 0.0;
+    angle[0] = 2.0 * fast_atan2(b, a);
+  } else if (ab == 0.0) {  // middle angle exactly pi: only first - third is defined
+    angle[2] = 0.0;
+    angle[0] = 2.0 * fast_atan2(d, c) * (extrinsic ? -1.0 : 1.0);
+  } else {
+    // The outer angles are atan2(b, a) -+ atan2(d, c); each is taken as one
+    // atan2 of the product (a + ib)(c -+ id), already in [-pi, pi]: adding
+    // two atan2 results and wrapping by 2 pi rounds values up to 2 pi three
+    // times (up to 7 eps of rotation error in the accuracy report).
+    // Each pair may be scaled freely; a tiny one (middle angle within 1e-150
+    // of singular, subnormal components) is brought up by an exact power of
+    // two so that the products do not underflow to zero.
+    if (cd < 0x1p-500) {
+      c *= 0x1p+600;
+      d *= 0x1p+600;
+    }
+    if (ab < 0x1p-500) {
+      a *= 0x1p+600;
+      b *= 0x1p+600;
+    }
+    angle[first] = fast_atan2(b * c - a * d, a * c + b * d);
+    angle[third] = fast_atan2(b * c + a * d, a * c - b * d);
+  }
+  if (!symmetric) {
+    angle[third] *= sign;
+    angle[1] -= 0.5 * euler_pi;
+  }
+  for (int n = 0; n < 3; ++n) angle[n] = euler_wrap(angle[n]) + 0.0;
+  return out;
+}
+}  // namespace detail
 
 }  // namespace rotcalc

@@ -2,22 +2,11 @@
 
 #include <cmath>
 
+#include "core/atan2.hpp"
 #include "core/quaternion.hpp"
 #include "core/rotation_vector.hpp"
 
 namespace rotcalc {
-
-namespace {
-// sin(x)/x: the Taylor series 1 - x^2/6 + x^4/120 below |x| = 1e-4, whose
-// next term x^6/5040 is < 2e-28, i.e. far below an ulp of 1; sin(x)/x above.
-double sinc(double x) {
-  if (std::abs(x) < 1e-4) {
-    const double x2 = x * x;
-    return 1.0 - x2 / 6.0 + x2 * x2 / 120.0;
-  }
-  return std::sin(x) / x;
-}
-}  // namespace
 
 Status power(const Quaternion& q, double t, Quaternion& out) {
   if (!std::isfinite(t)) return Status::non_finite;
@@ -31,17 +20,25 @@ Status slerp(const Quaternion& q0, const Quaternion& q1, double t, Quaternion& o
   const double s = dot < 0.0 ? -1.0 : 1.0;
   const Quaternion b{s * q1.w, s * q1.x, s * q1.y, s * q1.z};
   const double omega =
-      2.0 * std::atan2(stable_norm(b.w - q0.w, b.x - q0.x, b.y - q0.y, b.z - q0.z),
+      2.0 * fast_atan2(stable_norm(b.w - q0.w, b.x - q0.x, b.y - q0.y, b.z - q0.z),
                        stable_norm(b.w + q0.w, b.x + q0.x, b.y + q0.y, b.z + q0.z));
-  // sin(k W) / sin(W) = k sinc(k W) / sinc(W); sinc(W) >= 2/pi for W <= pi/2.
-  const double d = sinc(omega);
-  const double k0 = (1.0 - t) * sinc((1.0 - t) * omega) / d;
-  const double k1 = t * sinc(t * omega) / d;
+  // From the nearer end: u = q0 at the fraction f = t, or u = b at
+  // f = 1 - t (then v is the other end), so that t = 0 gives q0 and t = 1
+  // gives b up to the rounding of the normalisation. p: the part of v
+  // orthogonal to u, |p| = sin W; its error is absolute (~eps) and it is
+  // multiplied by sin(f W) / |p| ~ f, so close inputs still interpolate, to
+  // ~eps, with no "return the start" guard.
+  const bool back = t > 0.5;
+  const Quaternion u = back ? b : q0, v = back ? q0 : b;
+  const double f = back ? 1.0 - t : t;
+  const double c = s * dot;  // u . v >= 0
+  const Quaternion p{v.w - c * u.w, v.x - c * u.x, v.y - c * u.y, v.z - c * u.z};
+  const double np = stable_norm(p.w, p.x, p.y, p.z);
+  const double cf = std::cos(f * omega), sf = std::sin(f * omega);
+  const double k = np > 0.0 ? sf / np : 0.0;  // np = 0: q1 = +-q0, every t gives q0
   Quaternion unit;
-  const Status st = normalize(
-      {k0 * q0.w + k1 * b.w, k0 * q0.x + k1 * b.x, k0 * q0.y + k1 * b.y, k0 * q0.z + k1 * b.z},
-      unit);
-  if (st != Status::ok) return st;  // only for |t| so large the weights overflow
+  normalize({cf * u.w + k * p.w, cf * u.x + k * p.x, cf * u.y + k * p.y, cf * u.z + k * p.z},
+            unit);  // |.| = 1 up to rounding: never zero
   out = canonical(unit);
   return Status::ok;
 }

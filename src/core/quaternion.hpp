@@ -43,10 +43,10 @@ double angle_between(const Quaternion& a, const Quaternion& b);
 inline Matrix3 matrix_from_quaternion(const Quaternion& q);
 
 // Shepperd's method: take the largest of (trace, R00, R11, R22) as the pivot,
-// so the square root is of a number >= 1 and the divisions are well
+// so the pivot's 4 c^2 is a number >= 1 and the other three are well
 // conditioned everywhere, near theta = pi included; then normalise.
 // The result is canonical. R must be finite (checked by the caller).
-Quaternion quaternion_from_matrix(const Matrix3& R);
+inline Quaternion quaternion_from_matrix(const Matrix3& R);
 
 // The small per-element functions are defined here, inline: the flat
 // kernels (core/batch.cpp) call them once per element, and as real calls
@@ -155,6 +155,32 @@ inline Matrix3 matrix_from_quaternion(const Quaternion& q) {
       (xy + wz) * two, ((ww + yy) - (xx + zz)) * inv, (yz - wx) * two,   //
       (xz - wy) * two, (yz + wx) * two, ((ww + zz) - (xx + yy)) * inv;
   return R.array() + 0.0;  // -0.0 -> +0.0, so printed matrices show no "-0"
+}
+
+ROTCALC_PER_ELEMENT Quaternion quaternion_from_matrix(const Matrix3& R) {
+  // Shepperd's four candidates, each scaled by 4 c (c its pivot component,
+  // so that the pivot entry is 4 c^2 = 1 + the pivot's combination of the
+  // diagonal, and the others are sums and differences of off-diagonal
+  // pairs): the normalisation below removes the common factor, so no square
+  // root and no division is needed before it, and two fewer roundings.
+  const double t = R.trace();
+  const double d0 = R(2, 1) - R(1, 2), d1 = R(0, 2) - R(2, 0), d2 = R(1, 0) - R(0, 1);
+  const double s0 = R(0, 1) + R(1, 0), s1 = R(0, 2) + R(2, 0), s2 = R(1, 2) + R(2, 1);
+  // The pivot is the largest of (trace, R00, R11, R22), as in Shepperd;
+  // chosen with selects, not branches: for random rotations each is taken
+  // about a quarter of the time and the branches were mispredicted.
+  const int W = int(t >= R(0, 0)) & int(t >= R(1, 1)) & int(t >= R(2, 2));
+  const int X = (1 - W) & int(R(0, 0) >= R(1, 1)) & int(R(0, 0) >= R(2, 2));
+  const int Y = (1 - W) & (1 - X) & int(R(1, 1) >= R(2, 2));
+  const double pw = 1.0 + t, px = 1.0 + R(0, 0) - R(1, 1) - R(2, 2),
+               py = 1.0 - R(0, 0) + R(1, 1) - R(2, 2), pz = 1.0 - R(0, 0) - R(1, 1) + R(2, 2);
+  const Quaternion q{W ? pw : X ? d0 : Y ? d1 : d2,  //
+                     W ? d0 : X ? px : Y ? s0 : s1,  //
+                     W ? d1 : X ? s0 : Y ? py : s2,  //
+                     W ? d2 : X ? s1 : Y ? s2 : pz};
+  Quaternion unit;
+  normalize(q, unit);  // the pivot entry is >= 1 for any finite R near SO(3), so q != 0
+  return canonical(unit);
 }
 
 }  // namespace rotcalc

@@ -2,6 +2,10 @@
 // inverse, the log.
 #pragma once
 
+#include <cmath>
+
+#include "core/atan2.hpp"
+#include "core/quaternion.hpp"
 #include "core/types.hpp"
 
 namespace rotcalc {
@@ -11,7 +15,7 @@ namespace rotcalc {
 // evaluated directly for theta >= 1e-4 and by its Taylor series
 // 1/2 - theta^2/48 + theta^4/3840 below, whose next term is < 1e-26: both
 // are exact to an ulp, and theta = 0 needs no special case.
-Status quaternion_from_rotation_vector(const Vector3& e, Quaternion& q);
+inline Status quaternion_from_rotation_vector(const Vector3& e, Quaternion& q);
 
 // The chapter's exp of eq. 1.54 as a matrix:
 // R = I + (sin theta / theta) [e]x + ((1 - cos theta) / theta^2) [e]x^2.
@@ -22,9 +26,40 @@ Matrix3 matrix_exp(const Vector3& e);
 // theta = 2 atan2(|u|, w), e = (theta / |u|) u. For tiny |u| the quotient
 // 2 atan2(|u|, w)/|u| stays exact (atan2 keeps relative precision), so
 // theta = 1e-12 comes back as 1e-12. At theta = pi either sign of e is valid.
-Vector3 rotation_vector_from_quaternion(const Quaternion& q);
+inline Vector3 rotation_vector_from_quaternion(const Quaternion& q);
 
 // [e]x, eq. 1.7: the matrix with [e]x w = e x w.
 Matrix3 hat(const Vector3& e);
+
+// exp and log per element, inline for the flat kernels (core/batch.cpp)
+// (see ROTCALC_PER_ELEMENT in core/types.hpp).
+
+namespace detail {
+// sin(theta/2)/theta, exact to an ulp for every theta >= 0 (see the header).
+inline double half_sinc(double theta) {
+  if (theta < 1e-4) {
+    const double t2 = theta * theta;
+    return 0.5 - t2 / 48.0 + t2 * t2 / 3840.0;
+  }
+  return std::sin(0.5 * theta) / theta;
+}
+}  // namespace detail
+
+ROTCALC_PER_ELEMENT Status quaternion_from_rotation_vector(const Vector3& e, Quaternion& q) {
+  if (!e.allFinite()) return Status::non_finite;
+  const double theta = stable_norm(e.x(), e.y(), e.z());
+  if (!std::isfinite(theta)) return Status::non_finite;  // |e| overflows
+  const double k = detail::half_sinc(theta);
+  q = canonical({std::cos(0.5 * theta), k * e.x(), k * e.y(), k * e.z()});
+  return Status::ok;
+}
+
+ROTCALC_PER_ELEMENT Vector3 rotation_vector_from_quaternion(const Quaternion& q) {
+  const Quaternion c = canonical(q);
+  const double s = stable_norm(c.x, c.y, c.z);
+  if (s == 0.0) return Vector3::Zero();
+  const double k = 2.0 * fast_atan2(s, c.w) / s;
+  return Vector3(k * c.x, k * c.y, k * c.z);
+}
 
 }  // namespace rotcalc

@@ -5,6 +5,16 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
 
+// For the per-element functions the flat kernels (core/batch.cpp) call once
+// per element in their loops: clang left several of them as real calls,
+// the matrix or quaternion passed through memory, which cost a third of
+// fromMatrices' time in WASM (21.7 -> 13 ns per rotation inlined).
+#if defined(__GNUC__) || defined(__clang__)
+#define ROTCALC_PER_ELEMENT inline __attribute__((always_inline))
+#else
+#define ROTCALC_PER_ELEMENT inline
+#endif
+
 namespace rotcalc {
 
 using Vector3 = Eigen::Vector3d;
