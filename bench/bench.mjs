@@ -480,20 +480,23 @@ for (const n of SIZES) {
 // Where RotationArray's time goes: the core's kernels called directly on
 // data already in the WASM heap (a second instance of the module, so the
 // facade's state is untouched), and the cost of moving doubles in and out.
+// Each timed call gets 2048 rotations not seen by the previous ones (64
+// slices in turn, copied in untimed): on one slice repeated, the branch
+// predictor learns its data-dependent branches, and from_matrices measured
+// 2.5x faster than on the fresh data of a real batch.
 function breakdown() {
   return createRotcalcModule().then((M) => {
-    const n = 2048;
+    const n = 2048, slices = 64;
     const base = M.scratch_address();
     const at = (k) => base + 8 * k * n; // k * n doubles in: 33 n < scratch_doubles()
     if (33 * n > M.scratch_doubles()) throw new Error('bench: breakdown regions exceed the scratch buffer');
     const h = M.HEAPF64;
-    const src = inputs(n, 4242);
-    h.set(src.q, at(0) / 8);
-    h.set(src.q2, at(4) / 8);
-    h.set(src.m, at(8) / 8);
-    h.set(src.e, at(17) / 8);
-    h.set(src.v, at(20) / 8);
-    h[at(23) / 8] = T;
+    const src = inputs(slices * n, 4242);
+    const regions = [['q', 0, 4], ['q2', 4, 4], ['m', 8, 9], ['e', 17, 3], ['v', 20, 3]];
+    const load = (k) => {
+      for (const [key, slot, width] of regions) h.set(src[key].subarray(k * n * width, (k + 1) * n * width), at(slot) / 8);
+      h[at(23) / 8] = T;
+    };
     const out = at(24), tmp = new Float64Array(9 * n);
     const zyx = [2, 1, 0, true];
     const kernels = {
@@ -504,16 +507,18 @@ function breakdown() {
       'from_rotation_vectors (exp: sin, cos)': () => M.from_rotation_vectors(at(17), n, 1, out),
       'to_rotation_vectors (log: 1 atan2)': () => M.to_rotation_vectors(at(0), n, 1, out),
       'apply_checked (one rotation per vector)': () => M.apply_checked(at(0), 4, at(20), 3, n, out),
+      'multiply (Hamilton product, normalise)': () => M.multiply(at(0), 4, at(4), 4, n, out),
       'slerp (kernel)': () => M.slerp(at(0), 4, at(4), 4, at(23), 0, n, out),
       'copy 9 doubles in and out (HEAPF64.set, Float64Array.set)': () => {
-        h.set(src.m, at(8) / 8);
+        h.set(src.m.subarray(0, 9 * n), at(8) / 8);
         tmp.set(h.subarray(at(8) / 8, at(8) / 8 + 9 * n));
       },
     };
     const best = {};
     for (let w = 0; w < 20; ++w) for (const f of Object.values(kernels)) f();
-    for (let r = 0; r < (quick ? 5 : 41); ++r) {
+    for (let r = 0; r < (quick ? 5 : 2 * slices + 1); ++r) {
       for (const [name, f] of Object.entries(kernels)) {
+        load(r % slices);
         const t0 = performance.now();
         f();
         const t = ((performance.now() - t0) * 1e6) / n;
@@ -524,7 +529,7 @@ function breakdown() {
   });
 }
 const parts = await breakdown();
-console.log(`\n=== where RotationArray's time goes: core kernels on data already in the WASM heap (2048 rotations, median)`);
+console.log(`\n=== where RotationArray's time goes: core kernels on data already in the WASM heap (2048 fresh rotations per call, median)`);
 for (const [name, ns] of Object.entries(parts)) console.log(`  ${pad(name, 58)}${lpad(fmt(ns, 2), 8)} ns per rotation`);
 
 // 10^7 rotations through each kind of call: the heap must not grow.

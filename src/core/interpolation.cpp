@@ -17,7 +17,7 @@ Status power(const Quaternion& q, double t, Quaternion& out) {
 Status slerp(const Quaternion& q0, const Quaternion& q1, double t, Quaternion& out) {
   if (!std::isfinite(t)) return Status::non_finite;
   const double dot = q0.w * q1.w + q0.x * q1.x + q0.y * q1.y + q0.z * q1.z;
-  const double s = dot < 0.0 ? -1.0 : 1.0;
+  const double s = choose(dot < 0.0, -1.0, 1.0);
   const Quaternion b{s * q1.w, s * q1.x, s * q1.y, s * q1.z};
   const double omega =
       2.0 * fast_atan2(stable_norm(b.w - q0.w, b.x - q0.x, b.y - q0.y, b.z - q0.z),

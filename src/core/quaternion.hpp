@@ -118,8 +118,9 @@ inline Status normalize(const Quaternion& q, Quaternion& out) {
 
 inline Quaternion canonical(const Quaternion& q) {
   // The sign of w decides, without a branch (random rotations have either
-  // sign); only w == 0 looks further, at x, then y, then z.
-  double s = q.w < 0.0 ? -1.0 : 1.0;
+  // sign; a copysign, since V8 turns a select into a branch); only w == 0
+  // looks further, at x, then y, then z.
+  double s = std::copysign(1.0, q.w);
   if (q.w == 0.0) s = (q.x < 0.0 || (q.x == 0.0 && (q.y < 0.0 || (q.y == 0.0 && q.z < 0.0)))) ? -1.0 : 1.0;
   // Adding +0.0 turns -0.0 into +0.0 and leaves every other value unchanged.
   return {s * q.w + 0.0, s * q.x + 0.0, s * q.y + 0.0, s * q.z + 0.0};
@@ -167,17 +168,17 @@ ROTCALC_PER_ELEMENT Quaternion quaternion_from_matrix(const Matrix3& R) {
   const double d0 = R(2, 1) - R(1, 2), d1 = R(0, 2) - R(2, 0), d2 = R(1, 0) - R(0, 1);
   const double s0 = R(0, 1) + R(1, 0), s1 = R(0, 2) + R(2, 0), s2 = R(1, 2) + R(2, 1);
   // The pivot is the largest of (trace, R00, R11, R22), as in Shepperd;
-  // chosen with selects, not branches: for random rotations each is taken
-  // about a quarter of the time and the branches were mispredicted.
+  // chosen without branches (see choose in core/types.hpp): for random
+  // rotations each is taken about a quarter of the time.
   const int W = int(t >= R(0, 0)) & int(t >= R(1, 1)) & int(t >= R(2, 2));
   const int X = (1 - W) & int(R(0, 0) >= R(1, 1)) & int(R(0, 0) >= R(2, 2));
   const int Y = (1 - W) & (1 - X) & int(R(1, 1) >= R(2, 2));
   const double pw = 1.0 + t, px = 1.0 + R(0, 0) - R(1, 1) - R(2, 2),
                py = 1.0 - R(0, 0) + R(1, 1) - R(2, 2), pz = 1.0 - R(0, 0) - R(1, 1) + R(2, 2);
-  const Quaternion q{W ? pw : X ? d0 : Y ? d1 : d2,  //
-                     W ? d0 : X ? px : Y ? s0 : s1,  //
-                     W ? d1 : X ? s0 : Y ? py : s2,  //
-                     W ? d2 : X ? s1 : Y ? s2 : pz};
+  const Quaternion q{choose(W, pw, choose(X, d0, choose(Y, d1, d2))),
+                     choose(W, d0, choose(X, px, choose(Y, s0, s1))),
+                     choose(W, d1, choose(X, s0, choose(Y, py, s2))),
+                     choose(W, d2, choose(X, s1, choose(Y, s2, pz)))};
   Quaternion unit;
   normalize(q, unit);  // the pivot entry is >= 1 for any finite R near SO(3), so q != 0
   return canonical(unit);

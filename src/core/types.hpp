@@ -16,6 +16,19 @@
 #endif
 
 namespace rotcalc {
+// c ? a : b for finite a and b, without a branch. V8 compiles WASM's f64
+// select to a branch, and on random rotations a data-dependent one (a sign,
+// Shepperd's pivot) is mispredicted about half the time: fromMatrices
+// measured 2.5x slower on fresh data than on data the predictor had
+// learnt. A product with an exact 0 or 1 does not branch, and returns a or
+// b bit for bit (a * 1 + b * 0 = a), but for the sign of a zero.
+inline double choose(bool c, double a, double b) {
+  const double m = static_cast<double>(c);  // a conversion, not a select
+  return a * m + b * (1.0 - m);
+}
+}  // namespace rotcalc
+
+namespace rotcalc {
 
 using Vector3 = Eigen::Vector3d;
 using Matrix3 = Eigen::Matrix3d;
