@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <malloc.h>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s <input dir> <N> <repetitions> [task]\n", argv[0]);
     return 2;
   }
+  // Keep freed blocks for reuse, as a long-running program's allocator
+  // does: by default glibc maps each block above its threshold (at most 32
+  // MiB) afresh and unmaps it on free, so every run paid page faults on
+  // zero pages; slerp's three 32 MB arrays measured 230 instead of 67 ns
+  // per rotation. (A fresh 32 MB Float64Array measured about 0.8 ns per
+  // rotation in V8 here.)
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   const std::string only = argc == 5 ? argv[4] : "";
   const std::string dir = argv[1];
   const std::size_t n = std::strtoull(argv[2], nullptr, 10);
