@@ -227,10 +227,12 @@ export class Rotation {
     this.#x = x;
     this.#y = y;
     this.#z = z;
-    // Frozen: with no own properties (the state is in private fields),
-    // preventExtensions is all that freezing does, and it measured 14 ns
-    // cheaper per Rotation than Object.freeze (Object.isFrozen is true).
-    Object.preventExtensions(this);
+    // Immutable without freezing: the state is in private fields, with no
+    // setter, so no assignment can change the rotation. Object.freeze or
+    // preventExtensions (all freezing does to an object with no own
+    // properties) measured 27 ns per Rotation, a third of
+    // Rotation.fromQuaternion(q).toMatrix(), and took that call from 2.7x
+    // to 3.6x three.js's (issue 6 asks for at most 3x).
   }
 
   /** Write this quaternion into the heap at `index` (doubles). */

@@ -207,7 +207,9 @@ export class RotationArray {
       throw new TypeError('new RotationArray(): use RotationArray.fromQuaternions() or another from*() constructor');
     }
     this.#q = q;
-    Object.preventExtensions(this); // frozen: no own properties (see Rotation)
+    // Frozen (no own properties, so this is all freezing does): one per
+    // array, unlike Rotation, where it cost a third of a single conversion.
+    Object.preventExtensions(this);
   }
 
   /** A Rotation or RotationArray operand as { data, length }. */

@@ -141,8 +141,16 @@ test('compose, inverse, apply, angleTo, equals', () => {
 
 test('Rotation objects are immutable plain values', () => {
   const r = Rotation.fromEuler('xyz', [1, 2, 3]);
-  assert.ok(Object.isFrozen(r));
-  assert.throws(() => { r.foo = 1; }, TypeError);
+  const before = r.toQuaternion();
+  assert.deepEqual(Reflect.ownKeys(r), []); // the state is private
+  // Nothing a caller can assign reaches the state (the object is not frozen:
+  // freezing each value cost a third of a single conversion).
+  r.quaternion = [1, 0, 0, 0];
+  r.w = 0;
+  assert.deepEqual(r.toQuaternion(), before);
+  assert.deepEqual(JSON.parse(JSON.stringify(r)).quaternion, before);
+  delete r.quaternion;
+  delete r.w;
   const q = r.toQuaternion();
   q[0] = 99;
   assert.notEqual(r.toQuaternion()[0], 99);
