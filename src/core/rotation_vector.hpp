@@ -49,8 +49,11 @@ ROTCALC_PER_ELEMENT Status quaternion_from_rotation_vector(const Vector3& e, Qua
   if (!e.allFinite()) return Status::non_finite;
   const double theta = stable_norm(e.x(), e.y(), e.z());
   if (!std::isfinite(theta)) return Status::non_finite;  // |e| overflows
-  const double k = detail::half_sinc(theta);
-  q = canonical({std::cos(0.5 * theta), k * e.x(), k * e.y(), k * e.z()});
+  double sh, ch;
+  sin_cos(0.5 * theta, sh, ch);
+  // sin(theta/2)/theta as half_sinc computes it, from the shared sine.
+  const double k = theta < 1e-4 ? detail::half_sinc(theta) : sh / theta;
+  q = canonical({ch, k * e.x(), k * e.y(), k * e.z()});
   return Status::ok;
 }
 
