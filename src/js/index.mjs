@@ -100,8 +100,13 @@ function fmt(x) {
   return Number.isFinite(x) ? Number(x.toPrecision(6)).toString() : String(x);
 }
 
-/** Turn a core status into the error a JS user expects. */
-function coreError(where, name, status, value, detail = []) {
+const ORTHONORMALIZE = 'pass { orthonormalize: true } for the nearest rotation';
+
+/**
+ * Turn a core status into the error a JS user expects. remedy: what to do
+ * about a matrix beyond the tolerance, for calls without { orthonormalize }.
+ */
+function coreError(where, name, status, value, detail = [], remedy = ORTHONORMALIZE) {
   const v = describe(value);
   switch (status) {
     case Status.non_finite:
@@ -111,8 +116,7 @@ function coreError(where, name, status, value, detail = []) {
     case Status.not_orthogonal:
       return new RangeError(
         `${where}: ${name} is not a rotation matrix: ||R^T R - I||_F = ${fmt(detail[0])} exceeds ` +
-          `the tolerance ${fmt(detail[2])} (det R = ${fmt(detail[1])}); pass { orthonormalize: true } ` +
-          `for the nearest rotation: ${v}`,
+          `the tolerance ${fmt(detail[2])} (det R = ${fmt(detail[1])}); ${remedy}: ${v}`,
       );
     case Status.not_proper:
       return new RangeError(
@@ -855,7 +859,10 @@ export const so3 = Object.freeze({
     check.nonNegative(where, 'options.tolerance', tolerance);
     write(core.inIndex, check.matrix(where, 'R', R));
     const s = core.module.log_map(core.inAddress, 1, tolerance, core.outAddress);
-    if (s !== Status.ok) throw coreError(where, 'R', s, R, [core.errorDetail(0), core.errorDetail(1), tolerance]);
+    if (s !== Status.ok) {
+      throw coreError(where, 'R', s, R, [core.errorDetail(0), core.errorDetail(1), tolerance],
+        'pass a larger options.tolerance, or so3.logMap(Rotation.nearest(R).rotation) for the nearest rotation');
+    }
     return vectorAt(core.outIndex);
   },
 

@@ -101,6 +101,9 @@ test('so3 errors name the argument and the value', () => {
   throwsWith(() => so3.expMap([1.5e308, 1.5e308, 0]), RangeError, /length of e overflows/);
   throwsWith(() => so3.logMap([[1, 0, 0], [0, 1, 0], [0, 0, -1]]), RangeError, /so3\.logMap: R is not a rotation matrix: det R = -1/);
   throwsWith(() => so3.logMap([[1, 1e-3, 0], [0, 1, 0], [0, 0, 1]]), RangeError, /exceeds the tolerance/);
+  // logMap takes no { orthonormalize }: its message points to what it does take.
+  throwsWith(() => so3.logMap([[1, 1e-3, 0], [0, 1, 0], [0, 0, 1]]), RangeError, /larger options\.tolerance, or so3\.logMap\(Rotation\.nearest\(R\)\.rotation\)/);
+  assert.throws(() => so3.logMap([[1, 1e-3, 0], [0, 1, 0], [0, 0, 1]]), (e) => !/orthonormalize/.test(e.message));
   assert.ok(so3.logMap([[1, 1e-3, 0], [0, 1, 0], [0, 0, 1]], { tolerance: 1e-2 }).every(Number.isFinite));
   throwsWith(() => so3.logMap('R'), TypeError, /so3\.logMap: R must be a 3x3/);
   throwsWith(() => so3.leftJacobian([1, 2, 'x']), TypeError, /so3\.leftJacobian: e\[2\] must be a number/);
