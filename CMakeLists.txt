@@ -75,6 +75,16 @@ target_compile_definitions(rotcalc_core PUBLIC EIGEN_NO_MALLOC_IN_FIXED_SIZE=1)
 if(NOT MSVC)
   target_compile_options(rotcalc_core PRIVATE -Wall -Wextra -Wpedantic)
 endif()
+# WASM SIMD for the hand-written f64x2 kernels of batch.cpp (one rotation
+# applied to many vectors, two per step), enabled per function there.
+# ROTCALC_SIMD=OFF builds the scalar kernels alone (same results, bit for
+# bit) for engines without WASM SIMD.
+if(EMSCRIPTEN)
+  option(ROTCALC_SIMD "Build batch.cpp's hand-written WASM SIMD kernels" ON)
+  if(ROTCALC_SIMD)
+    target_compile_definitions(rotcalc_core PRIVATE ROTCALC_WASM_SIMD=1)
+  endif()
+endif()
 
 if(EMSCRIPTEN)
   add_executable(rotcalc_wasm src/bindings/bindings.cpp)
@@ -86,7 +96,7 @@ if(EMSCRIPTEN)
     --bind
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createRotcalcModule
     -sENVIRONMENT=web,worker -sASSERTIONS=0 -sSINGLE_FILE=1
-    -sFILESYSTEM=0 -sALLOW_MEMORY_GROWTH=1
+    -sFILESYSTEM=0 -sALLOW_MEMORY_GROWTH=1 -sMALLOC=emmalloc
     -sEXPORTED_RUNTIME_METHODS=HEAPF64
     -sINCOMING_MODULE_JS_API=[])
   set_target_properties(rotcalc_wasm PROPERTIES
@@ -104,7 +114,7 @@ if(EMSCRIPTEN)
     --bind
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createRotcalcModule
     -sENVIRONMENT=web,worker -sASSERTIONS=0
-    -sFILESYSTEM=0 -sALLOW_MEMORY_GROWTH=1
+    -sFILESYSTEM=0 -sALLOW_MEMORY_GROWTH=1 -sMALLOC=emmalloc
     -sEXPORTED_RUNTIME_METHODS=HEAPF64
     -sINCOMING_MODULE_JS_API=[])
   set_target_properties(rotcalc_wasm_web PROPERTIES

@@ -3,6 +3,14 @@
 #include <Eigen/Core>
 #include <cmath>
 
+// Hand-written WASM SIMD for the functions marked ROTCALC_SIMD (CMake option
+// ROTCALC_SIMD): enabled per function, so the rest of the module compiles
+// as before (with -msimd128 for the whole file the .wasm grew by 7 KB).
+#if defined(__EMSCRIPTEN__) && defined(ROTCALC_WASM_SIMD)
+#include <wasm_simd128.h>
+#define ROTCALC_SIMD __attribute__((target("simd128")))
+#endif
+
 #include "core/align.hpp"
 #include "core/angle_axis.hpp"
 #include "core/interpolation.hpp"
@@ -450,9 +458,66 @@ BatchResult jacobians(JacobianKind kind, const double* e, std::size_t n, double*
   return {};
 }
 
+#ifdef ROTCALC_SIMD
+namespace {
+// One rotation applied to vectors i and i + 1 in the lanes of f64x2 values:
+// exactly the scalar rotate()'s operations in its order,
+// t = 2 (u x v), v' = (v + w t) + u x t, so each lane's bits equal
+// rotate()'s. The three vectors are transposed in and out with shuffles.
+// false (nothing written) when either vector is not finite.
+ROTCALC_SIMD bool rotate_pair(const v128_t (&r)[4], const double* p, double* o) {
+  const v128_t a = wasm_v128_load(p), b = wasm_v128_load(p + 2), c = wasm_v128_load(p + 4);
+  const v128_t x = wasm_i64x2_shuffle(a, b, 0, 3), y = wasm_i64x2_shuffle(a, c, 1, 2),
+               z = wasm_i64x2_shuffle(b, c, 0, 3);
+  // As in the scalar check: x - x is 0 for a finite x and NaN otherwise.
+  const v128_t zero = wasm_f64x2_add(
+      wasm_f64x2_add(wasm_f64x2_sub(x, x), wasm_f64x2_sub(y, y)), wasm_f64x2_sub(z, z));
+  if (!wasm_i64x2_all_true(wasm_f64x2_eq(zero, wasm_f64x2_splat(0.0)))) return false;
+  const v128_t two = wasm_f64x2_splat(2.0);
+  const v128_t &w = r[0], &ux = r[1], &uy = r[2], &uz = r[3];
+  const v128_t tx = wasm_f64x2_mul(two, wasm_f64x2_sub(wasm_f64x2_mul(uy, z), wasm_f64x2_mul(uz, y)));
+  const v128_t ty = wasm_f64x2_mul(two, wasm_f64x2_sub(wasm_f64x2_mul(uz, x), wasm_f64x2_mul(ux, z)));
+  const v128_t tz = wasm_f64x2_mul(two, wasm_f64x2_sub(wasm_f64x2_mul(ux, y), wasm_f64x2_mul(uy, x)));
+  const v128_t cx = wasm_f64x2_sub(wasm_f64x2_mul(uy, tz), wasm_f64x2_mul(uz, ty));
+  const v128_t cy = wasm_f64x2_sub(wasm_f64x2_mul(uz, tx), wasm_f64x2_mul(ux, tz));
+  const v128_t cz = wasm_f64x2_sub(wasm_f64x2_mul(ux, ty), wasm_f64x2_mul(uy, tx));
+  const v128_t rx = wasm_f64x2_add(wasm_f64x2_add(x, wasm_f64x2_mul(w, tx)), cx);
+  const v128_t ry = wasm_f64x2_add(wasm_f64x2_add(y, wasm_f64x2_mul(w, ty)), cy);
+  const v128_t rz = wasm_f64x2_add(wasm_f64x2_add(z, wasm_f64x2_mul(w, tz)), cz);
+  wasm_v128_store(o, wasm_i64x2_shuffle(rx, ry, 0, 2));
+  wasm_v128_store(o + 2, wasm_i64x2_shuffle(rz, rx, 0, 3));
+  wasm_v128_store(o + 4, wasm_i64x2_shuffle(ry, rz, 1, 3));
+  return true;
+}
+}  // namespace
+#endif
+
+#ifdef ROTCALC_SIMD
+ROTCALC_SIMD
+#endif
 BatchResult apply_checked(const double* q, std::size_t q_stride, const double* v,
                           std::size_t v_stride, std::size_t n, double* out) {
-  for (std::size_t i = 0; i < n; ++i) {
+  std::size_t start = 0;
+#ifdef ROTCALC_SIMD
+  // Two vectors per step, with one rotation for all or one rotation each;
+  // the scalar loop below does the rest, and finds the bad element of a
+  // pair that fails.
+  if (q_stride == 0 && v_stride == 3) {
+    const v128_t r[4] = {wasm_f64x2_splat(q[0]), wasm_f64x2_splat(q[1]), wasm_f64x2_splat(q[2]),
+                         wasm_f64x2_splat(q[3])};
+    while (start + 2 <= n && rotate_pair(r, v + 3 * start, out + 3 * start)) start += 2;
+  } else if (q_stride == 4 && v_stride == 3) {
+    for (; start + 2 <= n; start += 2) {
+      const double* p = q + 4 * start;  // [w0 x0 y0 z0 w1 x1 y1 z1]
+      const v128_t a = wasm_v128_load(p), b = wasm_v128_load(p + 2), c = wasm_v128_load(p + 4),
+                   d = wasm_v128_load(p + 6);
+      const v128_t r[4] = {wasm_i64x2_shuffle(a, c, 0, 2), wasm_i64x2_shuffle(a, c, 1, 3),
+                           wasm_i64x2_shuffle(b, d, 0, 2), wasm_i64x2_shuffle(b, d, 1, 3)};
+      if (!rotate_pair(r, v + 3 * start, out + 3 * start)) break;
+    }
+  }
+#endif
+  for (std::size_t i = start; i < n; ++i) {
     const double* p = v + v_stride * i;
     // x - x is 0 for a finite x and NaN otherwise (no overflow, unlike x + y + z).
     if (!((p[0] - p[0]) + (p[1] - p[1]) + (p[2] - p[2]) == 0.0)) {

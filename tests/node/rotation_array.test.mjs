@@ -126,6 +126,27 @@ test('apply: each rotation its vector, one vector by each, one rotation to many'
   assert.equal(one.apply(v).length, 3);
 });
 
+test('apply: a non-finite entry at any place of a pair of vectors is named (the kernels take two vectors per step)', () => {
+  const one = RotationArray.fromRotations([singles[3]]);
+  const each = RotationArray.fromQuaternions(Q.subarray(0, 4 * 7));
+  for (const [label, r] of [['one rotation', one], ['one rotation each', each]]) {
+    for (let i = 0; i < 7; ++i) {
+      for (let k = 0; k < 3; ++k) {
+        const v = V.slice(0, 3 * 7);
+        v[3 * i + k] = k === 1 ? -Infinity : NaN;
+        throwsWith(() => r.apply(v), RangeError,
+          new RegExp(`vector ${i} \\(vectors\\[${3 * i}\\.\\.${3 * i + 2}\\]\\): vectors\\[${3 * i + k}\\] must be a finite number`));
+      }
+    }
+    // Odd and even counts: every element, the last one of an odd count too.
+    for (const n of [1, 2, 3, 6, 7]) {
+      const v = V.subarray(0, 3 * n);
+      const rot = r === one ? one : RotationArray.fromQuaternions(Q.subarray(0, 4 * n));
+      sameElements(rot.apply(v), 3, (i) => singles[r === one ? 3 : i].apply(slice(v, i, 3)), `${label}, n = ${n}`);
+    }
+  }
+});
+
 test('out arguments: written, returned, checked; apply may work in place', () => {
   const outs = {
     toQuaternions: [new Float64Array(4 * N), (o) => rs.toQuaternions(o), () => rs.toQuaternions()],
