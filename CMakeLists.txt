@@ -94,10 +94,9 @@ if(EMSCRIPTEN)
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/dist)
 
   # The calculator page's copy of the same module, without SINGLE_FILE:
-  # dist/web/rotcalc_wasm.mjs + .wasm, which browsers compile while it
-  # downloads (streaming) instead of decoding base64 first. web/index.html
-  # points the facade's import at it with an import map. Measured here:
-  # 10 KB less gzip and about a quarter less time to the first result.
+  # dist/web/rotcalc_wasm.mjs + .wasm. scripts/build-page.mjs bundles the
+  # .mjs with the page (web/wasm.mjs in place of the facade's import) and
+  # writes the .wasm into the page's one file, which compiles it at once.
   add_executable(rotcalc_wasm_web src/bindings/bindings.cpp)
   target_link_libraries(rotcalc_wasm_web PRIVATE rotcalc_core)
   target_link_options(rotcalc_wasm_web PRIVATE

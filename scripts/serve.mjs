@@ -1,14 +1,16 @@
-// A small static server for the calculator: `/` redirects to /web/; the page
-// loads the facade from /src/js/ and the module from /dist/. Only those three
-// folders are served. Used by ./scripts/serve and the browser tests.
+// A small static server for the calculator: `/` redirects to /web/, and
+// /web/ is the page as built (dist/page/, see scripts/build-page.mjs: one
+// HTML file with its style, script and WASM inside). Nothing else is served.
+// Used by ./scripts/serve, the browser tests and scripts/page-budget.
 import http from 'node:http';
+import { existsSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import { extname, join, normalize, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
-const SERVED = ['web', 'src/js', 'dist'].map((d) => join(root, d) + sep);
+const page = join(root, 'dist', 'page') + sep;
 const TYPES = {
   '.html': 'text/html; charset=utf-8',
   '.mjs': 'text/javascript; charset=utf-8',
@@ -30,8 +32,9 @@ export function startServer({ port = 8000, host = '127.0.0.1' } = {}) {
         return;
       }
       if (path.endsWith('/')) path += 'index.html';
-      const file = normalize(join(root, path));
-      if (!SERVED.some((d) => file.startsWith(d))) throw Object.assign(new Error('not served'), { code: 'ENOENT' });
+      if (!path.startsWith('/web/')) throw Object.assign(new Error('not served'), { code: 'ENOENT' });
+      const file = normalize(join(page, path.slice('/web/'.length)));
+      if (!file.startsWith(page)) throw Object.assign(new Error('not served'), { code: 'ENOENT' });
       const body = await readFile(file);
       res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-cache' });
       res.end(body);
@@ -52,6 +55,10 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
   if (!Number.isInteger(port) || port < 0 || port > 65535) {
     console.error(`serve: --port must be an integer 0-65535, got ${values.port}`);
     process.exit(2);
+  }
+  if (!existsSync(join(page, 'index.html'))) {
+    console.error('serve: dist/page/index.html is missing: run ./scripts/build first (./scripts/serve does)');
+    process.exit(1);
   }
   const server = await startServer({ port, host: values.host });
   console.log(`rotcalc calculator: http://localhost:${server.address().port}/  (Ctrl-C to stop)`);

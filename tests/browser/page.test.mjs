@@ -450,7 +450,7 @@ test('a hostile link injects nothing and the page keeps working', async () => {
       scripts: [...document.querySelectorAll('script')].map((e) => `${e.type} ${e.getAttribute('src') ?? ''}`.trim()),
       proto: ({}).polluted,
     }));
-    assert.deepEqual(result, { pwned: undefined, injected: 0, scripts: ['importmap', 'module app.mjs'], proto: undefined }, hash);
+    assert.deepEqual(result, { pwned: undefined, injected: 0, scripts: ['module'], proto: undefined }, hash); // the page's one inline script
     // Still a working calculator.
     await type('quaternion', [S, 0, 0, S], p);
     close(await read('matrix', p), [0, -1, 0, 1, 0, 0, 0, 0, 1], 5e-6, hash);
@@ -647,9 +647,8 @@ test('no network once loaded, 360 px wide, light and dark screenshots', async ()
   }
   const outside = requests.filter((u) => !u.startsWith(env.url) && !u.startsWith('data:'));
   assert.deepEqual(outside, []);
-  // The import map gives the page the streaming build, not the single-file one.
-  assert.ok(requests.includes(`${env.url}dist/web/rotcalc_wasm.wasm`));
-  assert.ok(!requests.includes(`${env.url}dist/rotcalc_wasm.mjs`));
+  // The page as built (dist/page/index.html) is one file: style, script and WASM inside.
+  assert.deepEqual(requests.filter((u) => !u.startsWith('data:')), Array(4).fill(`${env.url}web/`));
   // The size budget (deterministic, so a test; scripts/page-budget prints the breakdown).
   const total = (await Promise.all(sizes)).reduce((a, b) => a + b, 0);
   assert.ok(total <= 100 * 1024, `the page downloads ${total} bytes gzip, over the 100 KB budget`);

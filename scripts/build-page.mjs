@@ -1,0 +1,87 @@
+// Build the calculator page as it is served: dist/page/index.html, one file.
+// web/index.html with its stylesheet (web/style.css) and its script
+// (web/app.mjs and everything it imports, bundled and minified by esbuild)
+// written into it. The facade's import of the single-file module
+// (dist/rotcalc_wasm.mjs) is resolved to web/wasm.mjs, which wraps the
+// streaming build (dist/web/rotcalc_wasm.mjs) and reads its .wasm from a
+// data block the build writes before the script: <script type="text/plain"
+// id="rotcalc-wasm">, the bytes as base64.
+//
+// Why one file: on a fresh visit every further request was a round trip the
+// first result waited for (the HTML, then the scripts and the .wasm, each
+// delivered to a busy main thread); the separate files took 250-400 ms to the
+// first result where the one file takes about half. The npm package does
+// not change: it ships src/js/ and dist/rotcalc_wasm.mjs as they are.
+// Run by ./scripts/build, after the WASM build.
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import * as esbuild from 'esbuild';
+
+const root = fileURLToPath(new URL('..', import.meta.url));
+const out = join(root, 'dist', 'page');
+const STYLE_TAG = '<link rel="stylesheet" href="style.css">';
+const SCRIPT_TAG = '<script type="module" src="app.mjs"></script>';
+
+for (const f of ['dist/web/rotcalc_wasm.mjs', 'dist/web/rotcalc_wasm.wasm']) {
+  try {
+    readFileSync(join(root, f));
+  } catch {
+    console.error(`build-page: ${f} is missing: the WASM build (./scripts/build) makes it`);
+    process.exit(1);
+  }
+}
+
+// The facade (src/js/index.mjs) imports '../../dist/rotcalc_wasm.mjs': give
+// the page web/wasm.mjs instead. Nothing else is redirected.
+const pageCore = {
+  name: 'rotcalc-page-core',
+  setup(build) {
+    build.onResolve({ filter: /\/dist\/rotcalc_wasm\.mjs$/ }, () => ({ path: join(root, 'web', 'wasm.mjs') }));
+  },
+};
+
+const js = await esbuild.build({
+  absWorkingDir: root,
+  entryPoints: ['web/app.mjs'],
+  bundle: true,
+  write: false,
+  format: 'esm',
+  platform: 'browser',
+  target: 'es2022',
+  minify: true,
+  legalComments: 'none',
+  plugins: [pageCore],
+  logLevel: 'warning',
+});
+const css = await esbuild.transform(readFileSync(join(root, 'web', 'style.css'), 'utf8'), { loader: 'css', minify: true });
+
+const script = js.outputFiles[0].text.trim();
+const style = css.code.trim();
+const wasm = readFileSync(join(root, 'dist', 'web', 'rotcalc_wasm.wasm')).toString('base64');
+// Inline, the text must not end its element early or open a comment state.
+for (const [what, text, bad] of [['script', script, /<\/script|<!--|<script/i], ['style', style, /<\/style/i]]) {
+  const m = text.match(bad);
+  if (m) {
+    console.error(`build-page: the ${what} contains "${m[0]}", which cannot be written inline`);
+    process.exit(1);
+  }
+}
+
+let html = readFileSync(join(root, 'web', 'index.html'), 'utf8');
+for (const tag of [STYLE_TAG, SCRIPT_TAG]) {
+  if (html.split(tag).length !== 2) {
+    console.error(`build-page: web/index.html must contain ${tag} exactly once`);
+    process.exit(1);
+  }
+}
+// A function as replacement: the text is taken as it is ($ has no meaning).
+html = html.replace(STYLE_TAG, () => `<style>${style}</style>`).replace(SCRIPT_TAG, () =>
+  `<script type="text/plain" id="rotcalc-wasm">${wasm}</script>\n<script type="module">${script}</script>`);
+
+mkdirSync(out, { recursive: true });
+writeFileSync(join(out, 'index.html'), html);
+const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
+console.log(`build-page: dist/page/index.html (${kb(Buffer.byteLength(html))}, ${kb(gzipSync(html, { level: 9 }).length)} gzip; ` +
+  `script ${kb(Buffer.byteLength(script))}, wasm ${kb(wasm.length)} as base64, style ${kb(Buffer.byteLength(style))})`);
