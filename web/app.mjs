@@ -755,6 +755,10 @@ async function main() {
   wire();
   lastHash = location.hash;
 
+  // The rest is not needed to show the numbers. In the built page all of the
+  // above runs in the task that parsed the page, before its first layout:
+  // a new task lets the browser lay out and paint the numbers first.
+  await new Promise((resolve) => { setTimeout(resolve, 0); });
   const [{ View3D }, explain, { setupOperations }, code] = await Promise.all([
     import('./view3d.mjs'), import('./explain.mjs'), import('./operations.mjs'), import('./code.mjs')]);
   renderExplanation = explain.renderExplanation;
