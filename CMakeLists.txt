@@ -97,12 +97,17 @@ if(EMSCRIPTEN)
   # dist/web/rotcalc_wasm.mjs + .wasm. scripts/build-page.mjs bundles the
   # .mjs with the page (web/wasm.mjs in place of the facade's import) and
   # writes the .wasm into the page's one file, which compiles it at once.
+  # DYNAMIC_EXECUTION=0: embind registers its functions without crafting
+  # each call wrapper with `new Function`; on the page's start-up that was
+  # 6 ms less (12 -> 6 ms from instantiation to the facade's init, medians
+  # of 24 loads here). Each call costs more (TOOLCHAIN notes: about 2.4x),
+  # which the page's keystrokes do not feel (a few dozen calls each).
   add_executable(rotcalc_wasm_web src/bindings/bindings.cpp)
   target_link_libraries(rotcalc_wasm_web PRIVATE rotcalc_core)
   target_link_options(rotcalc_wasm_web PRIVATE
     --bind
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createRotcalcModule
-    -sENVIRONMENT=web,worker -sASSERTIONS=0
+    -sENVIRONMENT=web,worker -sASSERTIONS=0 -sDYNAMIC_EXECUTION=0
     -sFILESYSTEM=0 -sALLOW_MEMORY_GROWTH=1
     -sEXPORTED_RUNTIME_METHODS=HEAPF64
     -sINCOMING_MODULE_JS_API=[])
