@@ -71,18 +71,28 @@ try {
     const loads = Number(opts.loads);
     const first = [];
     const module = [];
+    const paint = [];
     for (let i = 0; i <= loads; ++i) {
       const context = await browser.newContext();
       const page = await context.newPage();
       await page.goto(url);
       await page.waitForSelector('body[data-ready="true"]');
-      const m = await page.evaluate(() => ({
+      const m = await page.evaluate(async () => ({
         first: performance.getEntriesByName('rotcalc:first-result')[0].startTime,
         module: performance.getEntriesByName('rotcalc:module-ready')[0].startTime,
+        // For the reader: when the browser first painted text (reported once presented).
+        paint: await new Promise((resolve) => {
+          new PerformanceObserver((list, observer) => {
+            const e = list.getEntriesByName('first-contentful-paint')[0];
+            if (e) { observer.disconnect(); resolve(e.startTime); }
+          }).observe({ type: 'paint', buffered: true });
+          setTimeout(() => resolve(NaN), 2000);
+        }),
       }));
       if (i > 0) {
         first.push(m.first);
         module.push(m.module);
+        if (Number.isFinite(m.paint)) paint.push(m.paint);
       }
       await context.close();
     }
@@ -106,6 +116,7 @@ try {
     report.first = {
       loads, medianMs: median(first), minMs: Math.min(...first), maxMs: Math.max(...first),
       moduleReadyMedianMs: median(module), blankPageMedianMs: median(baseline),
+      firstContentfulPaintMedianMs: paint.length ? median(paint) : null,
     };
 
     // Update: one keystroke in each panel, timed inside the page.
@@ -185,6 +196,7 @@ if (opts.json) {
   if (report.first) {
     const f = report.first;
     console.log(`first:  median ${f.medianMs.toFixed(1)} ms navigation -> first result over ${f.loads} loads (min ${f.minMs.toFixed(1)}, max ${f.maxMs.toFixed(1)}; module ready at ${f.moduleReadyMedianMs.toFixed(1)} ms)   budget ${BUDGET.firstMs} ms: ${ok.first ? 'ok' : 'OVER'}`);
+    if (f.firstContentfulPaintMedianMs !== null) console.log(`        first contentful paint: median ${f.firstContentfulPaintMedianMs.toFixed(1)} ms (not budgeted; the browser's own timing of its first painted text)`);
     console.log(`        for scale: an empty page with one inline module script takes ${f.blankPageMedianMs.toFixed(1)} ms here (median); load average ${os.loadavg().map((x) => x.toFixed(2)).join(' ')}`);
   }
   if (report.update) {
