@@ -9,11 +9,12 @@
 //
 // Why synchronously: every request of a fresh page costs a round trip to
 // the server, and each asynchronous compile or fetch step waits for the
-// main thread, which after parsing is busy with the first layout (and the
-// DOMContentLoaded work of 40 form fields). Compiling these 80 KB with
-// `new WebAssembly.Module` took 2-4 ms here, instantiating 1-4 ms; done
-// this way the facade is ready, and the first result computed, in the same
-// task that runs the page's script, before the first layout.
+// main thread, which after parsing is busy with the first layout and the
+// browser's own DOMContentLoaded work (40-70 ms in traces here). Compiling
+// these 80 KB with `new WebAssembly.Module` took about 3 ms here (medians
+// of fresh loads), instantiating under 1 ms; done this way the facade is
+// ready, and the first result computed, in the same task that runs the
+// page's script, before the first layout.
 import createStreamingModule from '../dist/web/rotcalc_wasm.mjs';
 
 function wasmBytes() {
