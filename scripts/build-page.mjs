@@ -5,7 +5,7 @@
 // (dist/rotcalc_wasm.mjs) is resolved to web/wasm.mjs, which wraps the
 // streaming build (dist/web/rotcalc_wasm.mjs) and reads its .wasm from a
 // data block the build writes before the script: <script type="text/plain"
-// id="rotcalc-wasm">, the bytes as base64.
+// id="rotcalc-wasm">, the bytes gzip-compressed, as base64.
 //
 // Why one file: on a fresh visit every further request was a round trip the
 // first result waited for, and each arrived to a main thread busy with the
@@ -61,7 +61,7 @@ const css = await esbuild.transform(readFileSync(join(root, 'web', 'style.css'),
 
 const script = js.outputFiles[0].text.trim();
 const style = css.code.trim();
-const wasm = readFileSync(join(root, 'dist', 'web', 'rotcalc_wasm.wasm')).toString('base64');
+const wasm = gzipSync(readFileSync(join(root, 'dist', 'web', 'rotcalc_wasm.wasm')), { level: 9 }).toString('base64');
 // Inline, the text must not end its element early or open a comment state.
 for (const [what, text, bad] of [['script', script, /<\/script|<!--|<script/i], ['style', style, /<\/style/i]]) {
   const m = text.match(bad);
@@ -86,4 +86,4 @@ mkdirSync(out, { recursive: true });
 writeFileSync(join(out, 'index.html'), html);
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
 console.log(`build-page: dist/page/index.html (${kb(Buffer.byteLength(html))}, ${kb(gzipSync(html, { level: 9 }).length)} gzip; ` +
-  `script ${kb(Buffer.byteLength(script))}, wasm ${kb(wasm.length)} as base64, style ${kb(Buffer.byteLength(style))})`);
+  `script ${kb(Buffer.byteLength(script))}, wasm ${kb(wasm.length)} as base64 of gzip, style ${kb(Buffer.byteLength(style))})`);
