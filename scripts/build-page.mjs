@@ -10,9 +10,9 @@
 // Why one file: on a fresh visit every further request was a round trip the
 // first result waited for, and each arrived to a main thread busy with the
 // first layout. Medians of alternating fresh loads here (load average 5-7):
-// the unbundled modules 400-490 ms to the first result, the same bundled into
-// one script next to the .wasm 260-320 ms, this one file 150-190 ms (an
-// empty page: 60-90 ms). The npm package does not change: it ships src/js/
+// the unbundled modules 360-490 ms to the first result, the same bundled into
+// one script next to the .wasm 260-320 ms, this one file 130-155 ms (an
+// empty page: 55-75 ms). The npm package does not change: it ships src/js/
 // and dist/rotcalc_wasm.mjs as they are. Run by ./scripts/build, after the
 // WASM build.
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
