@@ -44,22 +44,40 @@ async function wasmBytes() {
 
 let loading = null;
 
-/** The facade's factory (as dist/rotcalc_wasm.mjs's default export: a promise of the module). */
+/**
+ * The facade's factory (as dist/rotcalc_wasm.mjs's default export: a
+ * promise of the module). It rejects when the core cannot start: Emscripten
+ * 3.1.6's glue catches an exception thrown from instantiateWasm, logs it and
+ * never settles its promise, so every failure here rejects `failed` instead
+ * and the page can say why (e.g. a browser without WebAssembly SIMD, whose
+ * compiler rejects the module with a CompileError).
+ */
 export default async function createRotcalcModule(options = {}) {
   const bytes = await (loading ??= wasmBytes());
-  return createStreamingModule({
+  let fail;
+  const failed = new Promise((_, reject) => { fail = reject; });
+  const ready = createStreamingModule({
     ...options,
     instantiateWasm(imports, receive) {
       let module;
       try {
         module = new WebAssembly.Module(bytes);
-      } catch {
-        // A browser that refuses to compile on the main thread: the asynchronous way.
-        WebAssembly.instantiate(bytes, imports).then((result) => receive(result.instance, result.module));
+      } catch (error) {
+        if (error instanceof WebAssembly.CompileError) {
+          fail(error);
+        } else {
+          // A browser that refuses to compile on the main thread: the asynchronous way.
+          WebAssembly.instantiate(bytes, imports).then((result) => receive(result.instance, result.module), fail);
+        }
         return {};
       }
-      receive(new WebAssembly.Instance(module, imports), module);
+      try {
+        receive(new WebAssembly.Instance(module, imports), module);
+      } catch (error) {
+        fail(error);
+      }
       return {};
     },
   });
+  return Promise.race([ready, failed]);
 }

@@ -681,6 +681,19 @@ test('the page code has no way to turn text into markup or code', async () => {
   }
 });
 
+test('a core that cannot start is said on the page, not left loading', async () => {
+  // As in a browser without WebAssembly SIMD: the compiler rejects the module.
+  const ctx = await env.browser.newContext();
+  const p = await ctx.newPage(); // not watched: the failure is the point
+  await p.addInitScript(() => {
+    WebAssembly.Module = function Module() { throw new WebAssembly.CompileError('SIMD unsupported (test)'); };
+  });
+  await p.goto(`${env.url}web/`);
+  await p.waitForFunction(() => /could not start/.test(document.querySelector('#status')?.textContent ?? ''), null, { timeout: 10000 });
+  assert.match(await p.locator('#status').innerText(), /The calculator could not start: .*SIMD unsupported \(test\)/);
+  await ctx.close();
+});
+
 test('the whole run had no console error, uncaught exception or dialog', () => {
   assert.deepEqual(problems, []);
 });
