@@ -34,12 +34,15 @@ Status slerp(const Quaternion& q0, const Quaternion& q1, double t, Quaternion& o
   const double c = s * dot;  // u . v >= 0
   const Quaternion p{v.w - c * u.w, v.x - c * u.x, v.y - c * u.y, v.z - c * u.z};
   const double np = stable_norm(p.w, p.x, p.y, p.z);
+  const double angle = f * omega;
+  if (!std::isfinite(angle)) return Status::non_finite;  // |t| so large that t W overflows
   double sf, cf;
-  sin_cos(f * omega, sf, cf);
+  sin_cos(angle, sf, cf);
   const double k = np > 0.0 ? sf / np : 0.0;  // np = 0: q1 = +-q0, every t gives q0
   Quaternion unit;
-  normalize({cf * u.w + k * p.w, cf * u.x + k * p.x, cf * u.y + k * p.y, cf * u.z + k * p.z},
-            unit);  // |.| = 1 up to rounding: never zero
+  const Status st = normalize(
+      {cf * u.w + k * p.w, cf * u.x + k * p.x, cf * u.y + k * p.y, cf * u.z + k * p.z}, unit);
+  if (st != Status::ok) return st;  // not reached: |.| = 1 up to rounding
   out = canonical(unit);
   return Status::ok;
 }

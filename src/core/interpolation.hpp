@@ -25,7 +25,8 @@ Status power(const Quaternion& q, double t, Quaternion& out);
 // One sine and one cosine: the form [sin((1 - t) W) q0 + sin(t W) q1'] / sin W
 // needs three. Close inputs still interpolate, with no "return the start"
 // guard. Any finite t; outside [0, 1] it extrapolates along the same great
-// circle. Status::non_finite for a non-finite t.
+// circle. Status::non_finite for a non-finite t, or one so large that t W
+// overflows.
 Status slerp(const Quaternion& q0, const Quaternion& q1, double t, Quaternion& out);
 
 }  // namespace rotcalc

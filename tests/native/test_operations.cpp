@@ -102,6 +102,29 @@ TEST(Slerp, Extrapolates) {
   EXPECT_LE(angle_between(r, aa(-0.4, general)), 8 * eps);
 }
 
+TEST(Slerp, RejectsATSoLargeThatTheAngleOverflows) {
+  // Nearly a half turn apart, the 4D angle W is about pi/2: t W overflows
+  // for t above about 1.1e308. No rotation is made up (the identity was).
+  const Quaternion q0 = Quaternion{};
+  const Quaternion q1 = aa(pi - 1e-9, general);
+  Quaternion r;
+  EXPECT_EQ(slerp(q0, q1, 1.2e308, r), Status::non_finite);
+  EXPECT_EQ(slerp(q0, q1, -1.2e308, r), Status::non_finite);
+  // Large but finite t W is a valid, if arbitrary-looking, extrapolation.
+  ASSERT_EQ(slerp(q0, q1, 1e300, r), Status::ok);
+  EXPECT_NEAR(r.w * r.w + r.x * r.x + r.y * r.y + r.z * r.z, 1.0, 4 * eps);
+}
+
+TEST(Slerp, ContinuousAcrossTheMidpoint) {
+  // Evaluated from q0 up to t = 1/2 and from q1 above: the two halves meet.
+  const Quaternion q0 = aa(0.3, other);
+  const Quaternion q1 = multiply(q0, aa(2.0, general));
+  Quaternion below, above;
+  ASSERT_EQ(slerp(q0, q1, 0.5, below), Status::ok);
+  ASSERT_EQ(slerp(q0, q1, std::nextafter(0.5, 1.0), above), Status::ok);
+  EXPECT_LE(angle_between(below, above), 8 * eps);
+}
+
 // ---- chordal mean ----------------------------------------------------------
 
 Quaternion mean_of(const std::vector<Quaternion>& qs, const std::vector<double>& w) {

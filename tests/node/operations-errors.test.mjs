@@ -4,7 +4,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { init } from 'rotcalc';
 
-const { Rotation } = await init();
+const { Rotation, RotationArray } = await init();
 const r = Rotation.fromAngleAxis(1, [0, 0, 1]);
 const I = Rotation.identity();
 
@@ -34,6 +34,12 @@ test('power and slerp', () => {
   assert.ok(r.power(1e308).toQuaternion().every(Number.isFinite)); // 1e308 rad: finite, if meaningless
   throwsWith(() => r.slerp([1, 0, 0, 0], 0.5), TypeError, /slerp: other must be a Rotation/);
   throwsWith(() => r.slerp(I, Infinity), RangeError, /slerp: t must be finite, got Infinity/);
+  // Nearly a half turn apart, t * angle overflows for t above ~1.1e308: an error, never a made-up rotation.
+  const far = Rotation.fromAngleAxis(Math.PI - 1e-9, [0, 0, 1]);
+  throwsWith(() => I.slerp(far, 1.2e308), RangeError, /Rotation\.slerp: t is too large to extrapolate: t = 1\.2e\+308/);
+  const farArray = RotationArray.fromRotations([far, far]);
+  throwsWith(() => RotationArray.fromRotations([I, I]).slerp(farArray, Float64Array.of(0.5, -1.2e308)), RangeError,
+    /RotationArray\.slerp: t = -1\.2e\+308 is too large to extrapolate \(element 1\)/);
   throwsWith(() => r.slerp(I), TypeError, /slerp: t must be a number, got undefined/);
 });
 
