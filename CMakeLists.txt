@@ -35,10 +35,11 @@ else()
 endif()
 
 # Link-time optimisation in Release builds: the flat kernels of batch.cpp
-# call per-element functions of other files (quaternion_from_matrix,
-# euler_from_quaternion, ...) once per element; LTO inlines them across
-# files (natively, quaternions to matrices went from 16 to 9 ns) and made
-# the .wasm a fifth smaller. The smallest ones are inline in their headers.
+# call functions of other files (nearest_rotation, add_to_mean, ...); LTO
+# inlines across files where it pays (natively, quaternions to matrices
+# went from 16 to 9 ns) and made the .wasm a fifth smaller. The per-element
+# functions of the hot loops are inline in their headers, forced
+# (ROTCALC_PER_ELEMENT in src/core/types.hpp), since LTO left them as calls.
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND EMSCRIPTEN)
   # Debian's Emscripten 3.1.6 ships no LTO builds of its system libraries
   # (linking with -flto fails on its frozen cache), so compile our code to

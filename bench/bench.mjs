@@ -515,6 +515,7 @@ function breakdown() {
       },
     };
     const best = {};
+    load(0); // the checked kernels stop at a bad element: warm them on real data
     for (let w = 0; w < 20; ++w) for (const f of Object.values(kernels)) f();
     for (let r = 0; r < (quick ? 5 : 2 * slices + 1); ++r) {
       for (const [name, f] of Object.entries(kernels)) {

@@ -232,10 +232,11 @@ export class Rotation {
     this.#y = y;
     this.#z = z;
     // Immutable without freezing: the state is in private fields, with no
-    // setter, so no assignment can change the rotation. Object.freeze or
-    // preventExtensions (all freezing does to an object with no own
-    // properties) measured 27 ns per Rotation, a third of
-    // Rotation.fromQuaternion(q).toMatrix(), and took that call from 2.7x
+    // setter, so no assignment can change the rotation (an own property can
+    // still shadow a method on one object). Object.preventExtensions (all
+    // freezing does to an object with no own properties) measured 27 ns per
+    // Rotation (32 vs 5 ns to construct; Object.freeze 33 ns), a third of
+    // Rotation.fromQuaternion(q).toMatrix(), and took that call from 2.6x
     // to 3.6x three.js's (issue 6 asks for at most 3x).
   }
 
