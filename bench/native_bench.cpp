@@ -16,7 +16,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#ifdef __GLIBC__
 #include <malloc.h>
+#endif
 #include <string>
 #include <vector>
 
@@ -65,8 +67,10 @@ int main(int argc, char** argv) {
   // zero pages; slerp's three 32 MB arrays measured 230 instead of 67 ns
   // per rotation. (A fresh 32 MB Float64Array measured about 0.8 ns per
   // rotation in V8 here.)
+#ifdef __GLIBC__
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
   const std::string only = argc == 5 ? argv[4] : "";
   const std::string dir = argv[1];
   const std::size_t n = std::strtoull(argv[2], nullptr, 10);

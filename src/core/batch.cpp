@@ -3,12 +3,12 @@
 #include <Eigen/Core>
 #include <cmath>
 
-// Hand-written WASM SIMD for the functions marked ROTCALC_SIMD (CMake option
-// ROTCALC_SIMD): enabled per function, so the rest of the module compiles
+// Hand-written WASM SIMD for the functions marked ROTCALC_SIMD_FN (CMake
+// option ROTCALC_SIMD): enabled per function, so the rest of the module compiles
 // as before (with -msimd128 for the whole file the .wasm grew by 7 KB).
 #if defined(__EMSCRIPTEN__) && defined(ROTCALC_WASM_SIMD)
 #include <wasm_simd128.h>
-#define ROTCALC_SIMD __attribute__((target("simd128")))
+#define ROTCALC_SIMD_FN __attribute__((target("simd128")))
 #endif
 
 #include "core/align.hpp"
@@ -458,14 +458,14 @@ BatchResult jacobians(JacobianKind kind, const double* e, std::size_t n, double*
   return {};
 }
 
-#ifdef ROTCALC_SIMD
+#ifdef ROTCALC_SIMD_FN
 namespace {
 // One rotation applied to vectors i and i + 1 in the lanes of f64x2 values:
 // exactly the scalar rotate()'s operations in its order,
 // t = 2 (u x v), v' = (v + w t) + u x t, so each lane's bits equal
 // rotate()'s. The three vectors are transposed in and out with shuffles.
 // false (nothing written) when either vector is not finite.
-ROTCALC_SIMD bool rotate_pair(const v128_t (&r)[4], const double* p, double* o) {
+ROTCALC_SIMD_FN bool rotate_pair(const v128_t (&r)[4], const double* p, double* o) {
   const v128_t a = wasm_v128_load(p), b = wasm_v128_load(p + 2), c = wasm_v128_load(p + 4);
   const v128_t x = wasm_i64x2_shuffle(a, b, 0, 3), y = wasm_i64x2_shuffle(a, c, 1, 2),
                z = wasm_i64x2_shuffle(b, c, 0, 3);
@@ -492,13 +492,13 @@ ROTCALC_SIMD bool rotate_pair(const v128_t (&r)[4], const double* p, double* o) 
 }  // namespace
 #endif
 
-#ifdef ROTCALC_SIMD
-ROTCALC_SIMD
+#ifdef ROTCALC_SIMD_FN
+ROTCALC_SIMD_FN
 #endif
 BatchResult apply_checked(const double* q, std::size_t q_stride, const double* v,
                           std::size_t v_stride, std::size_t n, double* out) {
   std::size_t start = 0;
-#ifdef ROTCALC_SIMD
+#ifdef ROTCALC_SIMD_FN
   // Two vectors per step, with one rotation for all or one rotation each;
   // the scalar loop below does the rest, and finds the bad element of a
   // pair that fails.

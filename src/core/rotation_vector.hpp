@@ -35,13 +35,18 @@ Matrix3 hat(const Vector3& e);
 // (see ROTCALC_PER_ELEMENT in core/types.hpp).
 
 namespace detail {
-// sin(theta/2)/theta, exact to an ulp for every theta >= 0 (see the header).
-inline double half_sinc(double theta) {
+// sin(theta/2)/theta, exact to an ulp for every theta >= 0 (see
+// quaternion_from_rotation_vector above); sin_half = sin(theta/2) when the
+// caller has it already.
+inline double half_sinc(double theta, double sin_half) {
   if (theta < 1e-4) {
     const double t2 = theta * theta;
     return 0.5 - t2 / 48.0 + t2 * t2 / 3840.0;
   }
-  return std::sin(0.5 * theta) / theta;
+  return sin_half / theta;
+}
+inline double half_sinc(double theta) {
+  return theta < 1e-4 ? half_sinc(theta, 0.0) : half_sinc(theta, std::sin(0.5 * theta));
 }
 }  // namespace detail
 
@@ -51,8 +56,7 @@ ROTCALC_PER_ELEMENT Status quaternion_from_rotation_vector(const Vector3& e, Qua
   if (!std::isfinite(theta)) return Status::non_finite;  // |e| overflows
   double sh, ch;
   sin_cos(0.5 * theta, sh, ch);
-  // sin(theta/2)/theta as half_sinc computes it, from the shared sine.
-  const double k = theta < 1e-4 ? detail::half_sinc(theta) : sh / theta;
+  const double k = detail::half_sinc(theta, sh);
   q = canonical({ch, k * e.x(), k * e.y(), k * e.z()});
   return Status::ok;
 }
