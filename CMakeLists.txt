@@ -88,18 +88,23 @@ if(EMSCRIPTEN)
 endif()
 
 if(EMSCRIPTEN)
-  add_executable(rotcalc_wasm src/bindings/bindings.cpp)
-  target_link_libraries(rotcalc_wasm PRIVATE rotcalc_core)
-  # Emscripten 3.1.6 (see shared TOOLCHAIN notes): the ES6 loader's Node branch
-  # needs __dirname, so build for web/worker only; SINGLE_FILE embeds the wasm
-  # so Node, browsers and bundlers all find it without fetch() on a path.
-  target_link_options(rotcalc_wasm PRIVATE
+  # Both builds of the module: an ES6 factory with embind. Emscripten 3.1.6
+  # (see shared TOOLCHAIN notes): the ES6 loader's Node branch needs
+  # __dirname, so build for web/worker only. The module mallocs only while
+  # embind registers, so the small emmalloc serves (5.6 KB less than dlmalloc).
+  set(ROTCALC_WASM_LINK_OPTIONS
     --bind
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createRotcalcModule
-    -sENVIRONMENT=web,worker -sASSERTIONS=0 -sSINGLE_FILE=1
+    -sENVIRONMENT=web,worker -sASSERTIONS=0
     -sFILESYSTEM=0 -sALLOW_MEMORY_GROWTH=1 -sMALLOC=emmalloc
     -sEXPORTED_RUNTIME_METHODS=HEAPF64
     -sINCOMING_MODULE_JS_API=[])
+
+  add_executable(rotcalc_wasm src/bindings/bindings.cpp)
+  target_link_libraries(rotcalc_wasm PRIVATE rotcalc_core)
+  # SINGLE_FILE embeds the wasm so Node, browsers and bundlers all find it
+  # without fetch() on a path.
+  target_link_options(rotcalc_wasm PRIVATE ${ROTCALC_WASM_LINK_OPTIONS} -sSINGLE_FILE=1)
   set_target_properties(rotcalc_wasm PROPERTIES
     SUFFIX ".mjs"
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/dist)
@@ -115,13 +120,7 @@ if(EMSCRIPTEN)
   # which the page's keystrokes do not feel (a few dozen calls each).
   add_executable(rotcalc_wasm_web src/bindings/bindings.cpp)
   target_link_libraries(rotcalc_wasm_web PRIVATE rotcalc_core)
-  target_link_options(rotcalc_wasm_web PRIVATE
-    --bind
-    -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createRotcalcModule
-    -sENVIRONMENT=web,worker -sASSERTIONS=0 -sDYNAMIC_EXECUTION=0
-    -sFILESYSTEM=0 -sALLOW_MEMORY_GROWTH=1 -sMALLOC=emmalloc
-    -sEXPORTED_RUNTIME_METHODS=HEAPF64
-    -sINCOMING_MODULE_JS_API=[])
+  target_link_options(rotcalc_wasm_web PRIVATE ${ROTCALC_WASM_LINK_OPTIONS} -sDYNAMIC_EXECUTION=0)
   set_target_properties(rotcalc_wasm_web PROPERTIES
     OUTPUT_NAME rotcalc_wasm
     SUFFIX ".mjs"
