@@ -20,6 +20,8 @@ import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
+import http from 'node:http';
+import { chromium } from 'playwright-core';
 import * as esbuild from 'esbuild';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
@@ -121,8 +123,74 @@ if (!CHARSET.test(html)) {
 }
 html = html.replace(CHARSET, (m) => `${m}\n<meta http-equiv="Content-Security-Policy" content="${csp}">`);
 
+html = await prerender(html);
 mkdirSync(out, { recursive: true });
 writeFileSync(join(out, 'index.html'), html);
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
 console.log(`build-page: dist/page/index.html (${kb(Buffer.byteLength(html))}, ${kb(gzipSync(html, { level: 9 }).length)} gzip; ` +
   `script ${kb(Buffer.byteLength(script))}, wasm ${kb(wasm.length)} as base64 of gzip, style ${kb(Buffer.byteLength(style))})`);
+
+// Prerendering: the page is run once here, in headless Chromium, and what its
+// script shows at its first result (the header and <main>, with every field's
+// value written as its default) replaces the empty markup. A first visit then
+// paints the default rotation's numbers before the script has run: measured
+// here (load average 8-9, medians of fresh loads), the script and its DOM
+// work on the first frame's path cost more than the rest of the page. The
+// script starts after that frame, rebuilds what it built and shows the same
+// numbers (tests/browser/prerender.test.mjs compares them with JavaScript off
+// and on). Nothing is inlined that the policy would refuse: no script, no
+// style attribute.
+async function prerender(page) {
+  const server = http.createServer((req, res) => {
+    res.writeHead(200, { 'content-type': 'text/html; charset=utf-8' });
+    res.end(page);
+  });
+  await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+  let browser;
+  try {
+    browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: ['--headless', '--no-sandbox', '--disable-gpu'] });
+  } catch (e) {
+    console.error(`build-page: prerendering needs Chromium at /usr/bin/chromium (./scripts/setup installs it): ${e.message}`);
+    process.exit(1);
+  }
+  try {
+    const tab = await browser.newPage({ viewport: { width: 1366, height: 900 } });
+    const errors = [];
+    tab.on('pageerror', (e) => errors.push(e.message));
+    await tab.addInitScript(() => {
+      const mark = performance.mark.bind(performance);
+      performance.mark = (name, ...rest) => {
+        if (name === 'rotcalc:first-result') {
+          for (const f of document.querySelectorAll('input')) {
+            if (f.type === 'radio' || f.type === 'checkbox') f.toggleAttribute('checked', f.checked);
+            else f.setAttribute('value', f.value);
+          }
+          for (const o of document.querySelectorAll('option')) o.toggleAttribute('selected', o.selected);
+          for (const t of document.querySelectorAll('textarea')) t.textContent = t.value;
+          window.rotcalcPrerendered = { header: document.querySelector('header').outerHTML, main: document.querySelector('main').outerHTML };
+        }
+        return mark(name, ...rest);
+      };
+    });
+    await tab.goto(`http://127.0.0.1:${server.address().port}/`);
+    await tab.waitForFunction(() => window.rotcalcPrerendered, null, { timeout: 20000 });
+    const parts = await tab.evaluate(() => window.rotcalcPrerendered);
+    if (errors.length) throw new Error(errors.join('; '));
+    for (const [name, markup] of Object.entries(parts)) {
+      const bad = markup.match(/ style="|<script|<style/i);
+      if (bad) throw new Error(`the prerendered <${name}> contains "${bad[0]}", which the policy refuses`);
+      const open = page.indexOf(`<${name}>`);
+      const close = page.indexOf(`</${name}>`);
+      if (open < 0 || close < open || page.indexOf(`<${name}>`, open + 1) >= 0) throw new Error(`web/index.html must contain one <${name}>`);
+      page = page.slice(0, open) + markup + page.slice(close + name.length + 3);
+    }
+    if (!page.includes('<html lang="en">')) throw new Error('web/index.html must open with <html lang="en">');
+    return page.replace('<html lang="en">', '<html lang="en" data-prerendered="">');
+  } catch (e) {
+    console.error(`build-page: prerendering failed: ${e.message}`);
+    process.exit(1);
+  } finally {
+    await browser.close();
+    server.close();
+  }
+}

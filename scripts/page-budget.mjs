@@ -3,8 +3,10 @@
 //   first  navigation -> first computed result (the page's performance mark
 //          'rotcalc:first-result'), median of --loads fresh-context loads (<= 150 ms)
 //   paint  navigation -> first contentful paint, the same loads (<= 150 ms); a
-//          paint before the first result (a page without its numbers) is counted
-//          and fails the budget
+//          paint before the first result is counted and fails the budget unless
+//          the page was prerendered with the very numbers it then computes
+//          (checked on every load: the fields as parsed, before the script ran,
+//          against the fields once ready)
 //   update one keystroke -> every panel updated (the input handler, then a
 //          forced style and layout), median and 95th percentile (<= 5 ms)
 // Prints numbers; exits 1 only with --check and a budget exceeded.
@@ -81,9 +83,18 @@ try {
     for (let i = 0; i <= loads; ++i) {
       const context = await browser.newContext();
       const page = await context.newPage();
+      // The numbers the parsed page holds before its script has run (a
+      // prerendered page paints them first; an empty one holds none).
+      await page.addInitScript(() => {
+        document.addEventListener('DOMContentLoaded', () => {
+          window.rotcalcAtParse = [...document.querySelectorAll('.panel input[data-field]')].map((f) => f.value);
+        });
+      });
       await page.goto(url);
       await page.waitForSelector('body[data-ready="true"]');
       const m = await page.evaluate(async () => ({
+        prerenderedShown: window.rotcalcAtParse.length > 0 && window.rotcalcAtParse.every((v) => v !== '') &&
+          window.rotcalcAtParse.join() === [...document.querySelectorAll('.panel input[data-field]')].map((f) => f.value).join(),
         first: performance.getEntriesByName('rotcalc:first-result')[0].startTime,
         module: performance.getEntriesByName('rotcalc:module-ready')[0].startTime,
         // For the reader: when the browser first painted text (reported once presented).
@@ -99,7 +110,9 @@ try {
         first.push(m.first);
         module.push(m.module);
         if (Number.isFinite(m.paint)) paint.push(m.paint);
-        if (m.paint < m.first) ++paintBeforeNumbers;
+        // Before its first result, a frame shows numbers only if the page
+        // was prerendered with exactly the numbers it then computes.
+        if (m.paint < m.first && !m.prerenderedShown) ++paintBeforeNumbers;
       }
       await context.close();
     }

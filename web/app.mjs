@@ -6,7 +6,7 @@ import { parseExpression, parseNumber, parseNumbers, parseRotationText, signific
 import { angleTexts, display, el, fill, fmt, list, listAngles, listNegated, texts } from './format.mjs';
 import { decodeHash, encodeHash, KINDS } from './hash.mjs';
 import { startAnnouncer } from './announce.mjs';
-import { afterFirstPaint } from './paint.mjs';
+import { afterFirstFrame, afterFirstPaint } from './paint.mjs';
 import { roving } from './roving.mjs';
 
 const SEQUENCES = ['zyx', 'xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'xyx', 'xzx', 'yxy', 'yzy', 'zxz', 'zyz'];
@@ -957,9 +957,26 @@ async function copy(value, done) {
   $('#status').textContent = status.textContent;
 }
 
+// The built page holds what main() showed for the default rotation when
+// scripts/build-page.mjs ran it (prerendered), so its first paint has the
+// numbers before this script has run. What main() builds is removed here and
+// built again with its handlers; anything typed meanwhile is kept and read.
+const prerendered = document.documentElement.hasAttribute('data-prerendered');
+
+function clearPrerendered() {
+  for (const id of ['euler-seq', 'digits', 'frame-from', 'frame-to']) $(`#${id}`).replaceChildren();
+  for (const badge of $$('[data-stale]')) {
+    if (badge.previousSibling?.nodeValue === ' ') badge.previousSibling.remove();
+    badge.remove();
+  }
+  for (const button of $$('[data-copy-panel]')) button.remove();
+  return $$('input[data-field], #paste-text').filter((f) => f.value !== f.defaultValue).map((f) => [f, f.value]);
+}
+
 async function main() {
   ({ Rotation, frames } = await init());
   performance.mark('rotcalc:module-ready');
+  const typed = prerendered ? clearPrerendered() : [];
   has = featureFlags();
   panels.mrp.hidden = !has.mrp;
   panels.rodrigues.hidden = !has.rodrigues;
@@ -980,8 +997,13 @@ async function main() {
   $('#explain').open = state.explain === '1';
   render({ keepSource: fromLink });
   performance.mark('rotcalc:first-result');
+  document.documentElement.classList.remove('from-link');
   wire();
   lastHash = location.hash;
+  for (const [field, value] of typed) {
+    field.value = value;
+    field.dispatchEvent(new Event('input', { bubbles: true }));
+  }
 
   // The rest is not needed to show the numbers. In the built page all of the
   // above runs in the task that parsed the page, before its first layout:
@@ -1012,7 +1034,11 @@ async function main() {
   document.body.dataset.ready = 'true';
 }
 
-main().catch((e) => {
+// Prerendered, the first frame shows the default rotation: a link's own
+// rotation is hidden until computed, never shown wrong. The script then
+// starts once that frame is drawn, so its work does not delay it.
+if (prerendered && location.hash.length > 1) document.documentElement.classList.add('from-link');
+(prerendered ? afterFirstFrame().then(main) : main()).catch((e) => {
   $('#status').textContent = `The calculator could not start: ${e.message}`;
   console.error(e);
 });

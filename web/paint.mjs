@@ -25,3 +25,20 @@ export function afterFirstPaint() {
     }
   });
 }
+
+/**
+ * When the main thread has produced the first frame (its style, layout and
+ * paint are done; raster and presentation go on in other threads).
+ */
+export function afterFirstFrame() {
+  return new Promise((resolve) => {
+    let done = false;
+    const finish = () => {
+      if (done) return;
+      done = true;
+      setTimeout(resolve, 0);
+    };
+    setTimeout(finish, FALLBACK_MS); // no frames: a tab opened in the background
+    requestAnimationFrame(finish);
+  });
+}

@@ -175,7 +175,7 @@ test('the interpolation slider, its t and the "show" box sit in the 3D view card
   await context.close();
 });
 
-test('nothing above the fold moves, and the page keeps its height, from the first result to ready', async () => {
+test('nothing above the fold moves, and the page keeps its height, from the first frame to ready', async () => {
   for (const [size, viewport] of Object.entries(SIZES)) {
     const context = await env.browser.newContext({ viewport });
     // The layout of the first frame: taken in the animation frame callback
@@ -196,6 +196,9 @@ test('nothing above the fold moves, and the page keeps its height, from the firs
         if (name === 'rotcalc:first-result') requestAnimationFrame(() => { window.firstLayout = snap(); });
         return entry;
       };
+      // The prerendered page's first frame comes before its script has run:
+      // taken in the animation frame asked for when parsing is done.
+      document.addEventListener('DOMContentLoaded', () => requestAnimationFrame(() => { window.parsedLayout = snap(); }));
       window.snapLayout = snap;
     });
     const page = watch(await context.newPage(), problems);
@@ -212,11 +215,16 @@ test('nothing above the fold moves, and the page keeps its height, from the firs
     });
     assert.ok(first, 'the first result was marked');
     const round = (s) => s.boxes.map((b) => `${b.id} ${Math.round(b.top)} ${Math.round(b.left)} ${Math.round(b.width)}x${Math.round(b.height)}`);
+    const parsed = await page.evaluate(() => window.parsedLayout);
+    assert.deepEqual(parsed.quaternion, first.quaternion, `${size}: the first frame shows the numbers of the first result`);
+    assert.deepEqual(round(parsed), round(first), `${size}: above the fold, first frame vs first result`);
     assert.deepEqual(round(ready), round(first), `${size}: above the fold, ready vs first result`);
     assert.deepEqual(round(settled), round(first), `${size}: above the fold, settled vs first result`);
     // Everything in the viewport at first is among the boxes compared.
     assert.ok(first.boxes.some((b) => b.top + b.height >= viewport.height || b.id === 'panel-rotationVector'));
-    assert.ok(Math.abs(settled.height - first.height) <= 2, `${size}: page height ${first.height} -> ${settled.height}`);
+    // The height the first frame gives the page (below the fold, the cards
+    // take the heights they are measured to have) is the height it keeps.
+    assert.ok(Math.abs(settled.height - parsed.height) <= 2, `${size}: page height ${parsed.height} -> ${settled.height}`);
     await context.close();
   }
 });
