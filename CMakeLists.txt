@@ -69,7 +69,8 @@ add_library(rotcalc_core STATIC
   src/core/random.cpp
   src/core/lie.cpp
   src/core/explain.cpp
-  src/core/frames.cpp)
+  src/core/frames.cpp
+  src/core/keyframes.cpp)
 target_include_directories(rotcalc_core PUBLIC src)
 target_link_libraries(rotcalc_core PUBLIC ${EIGEN_TARGET})
 # No heap in Eigen's fixed-size paths; make any accidental dynamic use loud.
@@ -122,6 +123,9 @@ if(EMSCRIPTEN)
   add_executable(rotcalc_wasm_web src/bindings/bindings.cpp)
   target_link_libraries(rotcalc_wasm_web PRIVATE rotcalc_core)
   target_link_options(rotcalc_wasm_web PRIVATE ${ROTCALC_WASM_LINK_OPTIONS} -sDYNAMIC_EXECUTION=0)
+  # The page has no keyframe interpolation (Slerp, RotationSpline): without
+  # their bindings the linker drops their code, 6.4 KB of the page's gzip.
+  target_compile_definitions(rotcalc_wasm_web PRIVATE ROTCALC_KEYFRAMES=0)
   set_target_properties(rotcalc_wasm_web PROPERTIES
     OUTPUT_NAME rotcalc_wasm
     SUFFIX ".mjs"
@@ -159,7 +163,8 @@ else()
       tests/native/test_atan2.cpp
       tests/native/test_explain.cpp
       tests/native/test_frames.cpp
-      tests/native/test_robust_numerics.cpp)
+      tests/native/test_robust_numerics.cpp
+      tests/native/test_keyframes.cpp)
     target_link_libraries(rotcalc_native_tests PRIVATE rotcalc_core GTest::gtest_main)
     if(ROTCALC_SANITIZE)
       foreach(t rotcalc_core rotcalc_native_tests)

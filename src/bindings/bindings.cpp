@@ -7,10 +7,17 @@
 #include <emscripten/bind.h>
 
 #include <cstdint>
+#include <vector>
 
 #include "core/batch.hpp"
 #include "core/explain.hpp"
 #include "core/frames.hpp"
+#include "core/keyframes.hpp"
+
+// 0 in the page's build (CMakeLists.txt), which has no keyframe interpolation.
+#ifndef ROTCALC_KEYFRAMES
+#define ROTCALC_KEYFRAMES 1
+#endif
 
 namespace {
 using Address = std::uintptr_t;
@@ -170,6 +177,17 @@ int basis_between(Address from, Address to, double tolerance, Address P, Address
 int change_basis(Address q, std::size_t n, Address P, Address Q, double tolerance, Address o) {
   return report(rotcalc::change_basis(in(q), n, in(P), in(Q), tolerance, out(o)));
 }
+
+#if ROTCALC_KEYFRAMES
+// Keyframes hold all their times and rotations at once (a spline couples
+// them all): a second buffer that grows to the largest set asked for and is
+// reused, so only the first use of a larger set grows the heap.
+std::vector<double> workspace;
+Address workspace_address(std::size_t doubles) {
+  if (workspace.size() < doubles) workspace.resize(doubles);
+  return reinterpret_cast<Address>(workspace.data());
+}
+#endif
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(rotcalc) {
@@ -223,6 +241,25 @@ EMSCRIPTEN_BINDINGS(rotcalc) {
   function("apply_checked", &apply_checked);
   function("basis_between", &basis_between);
   function("change_basis", &change_basis);
+
+#if ROTCALC_KEYFRAMES
+  function("workspace_address", &workspace_address);
+  function("check_times", +[](Address t, std::size_t n) { return report(rotcalc::check_times(in(t), n)); });
+  function("segment_rotation_vectors", +[](Address q, std::size_t n, Address r) {
+    rotcalc::segment_rotation_vectors(in(q), n, out(r));
+  });
+  function("keyframe_slerp", +[](Address times, Address q, Address r, std::size_t n, Address t,
+                                 std::size_t m, Address o) {
+    return report(rotcalc::keyframe_slerp(in(times), in(q), in(r), n, in(t), m, out(o)));
+  });
+  function("spline_coefficients", +[](Address times, Address q, std::size_t n, Address c) {
+    return report(rotcalc::spline_coefficients(in(times), in(q), n, out(c)));
+  });
+  function("spline_evaluate", +[](Address times, Address q, Address c, std::size_t n, Address t,
+                                  std::size_t m, int order, Address o) {
+    return report(rotcalc::spline_evaluate(in(times), in(q), in(c), n, in(t), m, order, out(o)));
+  });
+#endif
 
   // The page's explain view, raw quaternion norms, gimbal-lock families
   // (core/explain.hpp).

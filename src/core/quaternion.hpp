@@ -44,6 +44,10 @@ inline bool is_identity(const Quaternion& q);
 // Hamilton product: the rotation of b followed by the rotation of a.
 inline Quaternion multiply(const Quaternion& a, const Quaternion& b);
 inline Quaternion conjugate(const Quaternion& q);  // the inverse of a unit q
+// a^-1 b for unit a, the rotation that turns a into b in a's frame, with its
+// terms paired (w_a u_b - w_b u_a, then u_a x u_b) so that equal a and b give
+// exactly the identity: multiply(conjugate(a), a) leaves ~1e-17 of round-off.
+inline Quaternion between(const Quaternion& a, const Quaternion& b);
 
 // R(q) * v without forming R: v + 2w (u x v) + 2 u x (u x v), u = (x, y, z).
 // The intermediate terms reach 2 |v|, so for |v| above ~DBL_MAX / 4 they can
@@ -173,6 +177,13 @@ inline Quaternion multiply(const Quaternion& a, const Quaternion& b) {
 }
 
 inline Quaternion conjugate(const Quaternion& q) { return {q.w, -q.x, -q.y, -q.z}; }
+
+inline Quaternion between(const Quaternion& a, const Quaternion& b) {
+  return {a.w * b.w + (a.x * b.x + a.y * b.y + a.z * b.z),
+          (a.w * b.x - b.w * a.x) - (a.y * b.z - a.z * b.y),
+          (a.w * b.y - b.w * a.y) - (a.z * b.x - a.x * b.z),
+          (a.w * b.z - b.w * a.z) - (a.x * b.y - a.y * b.x)};
+}
 
 namespace detail {
 inline Vector3 rotate_unscaled(const Quaternion& q, const Vector3& v) {

@@ -393,9 +393,33 @@ export interface Frames {
 }
 export declare const frames: Frames;
 
+/** Piecewise slerp through key rotations at key times (SciPy's Slerp). */
+export declare class Slerp {
+  /** times: strictly increasing, finite, one per key rotation; rotations: at least 2. */
+  constructor(times: NumberList, rotations: RotationArray);
+  readonly times: Float64Array;
+  /** The rotation at t, within [times[0], times[last]]. */
+  at(t: number): Rotation;
+  at(t: NumberList): RotationArray;
+}
+
+/** The cubic rotation spline with continuous angular rate and acceleration (SciPy's RotationSpline). */
+export declare class RotationSpline {
+  constructor(times: NumberList, rotations: RotationArray);
+  readonly times: Float64Array;
+  /** Order 0: the rotation at t. */
+  at(t: number, order?: 0): Rotation;
+  at(t: NumberList, order?: 0): RotationArray;
+  /** Order 1: angular rate, 2: angular acceleration, in the body frame, per unit of the times. */
+  at(t: number, order: 1 | 2): Vector3;
+  at(t: NumberList, order: 1 | 2): Float64Array;
+}
+
 export interface Rotcalc {
   Rotation: typeof Rotation;
   RotationArray: typeof RotationArray;
+  Slerp: typeof Slerp;
+  RotationSpline: typeof RotationSpline;
   so3: SO3;
   frames: Frames;
   version: string;

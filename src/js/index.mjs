@@ -8,6 +8,7 @@ import createRotcalcModule from '../../dist/rotcalc_wasm.mjs';
 import { check, describe, parseSequence, readOptions } from './validate.mjs';
 import { RotationArray, connect } from './rotation_array.mjs';
 import { conventionPairs, isPreset, presetList } from './frames.mjs';
+import { RotationSpline, Slerp, connectKeyframes } from './keyframes.mjs';
 
 export const version = '0.1.0';
 
@@ -82,14 +83,14 @@ let loading = null;
 
 /**
  * Load the WASM module once; later calls return the same promise.
- * @returns {Promise<{ Rotation: typeof Rotation, RotationArray: typeof RotationArray, so3: typeof so3, frames: typeof frames, version: string }>}
+ * @returns {Promise<{ Rotation: typeof Rotation, RotationArray: typeof RotationArray, Slerp: typeof Slerp, RotationSpline: typeof RotationSpline, so3: typeof so3, frames: typeof frames, version: string }>}
  */
 export function init() {
   if (!loading) {
     loading = createRotcalcModule().then(
       (module) => {
         core = new Core(module);
-        return Object.freeze({ Rotation, RotationArray, so3, frames, version });
+        return Object.freeze({ Rotation, RotationArray, Slerp, RotationSpline, so3, frames, version });
       },
       (error) => {
         loading = null; // let a later call try again
@@ -1066,4 +1067,6 @@ export const frames = Object.freeze({
   },
 });
 
-export { RotationArray };
+export { RotationArray, Slerp, RotationSpline };
+
+connectKeyframes({ core: () => core, Status, Rotation, RotationArray });

@@ -17,9 +17,11 @@ const S = Math.SQRT1_2;
 // Size budget: the module embeds its WASM (about 100 KB, base64 in the JS).
 // Measured 97.6 KB packed before this year's core additions; exact degrees
 // and typed matrices made it 103 KB, the coordinate conventions 105.5 KB on
-// their own. 128 KB packed leaves room for them together; shipping the .wasm
-// beside the module instead of as base64 would free about 15 KB.
-const MAX_PACKED = 128 * 1024;
+// their own; 128 KB packed left room for them together. Keyframe
+// interpolation (Slerp, RotationSpline: 12 KB of .wasm, 2 KB of JS) made it
+// 132.9 KB. Shipping the .wasm beside the module instead of as base64 would
+// free about 15 KB.
+const MAX_PACKED = 136 * 1024;
 const MAX_UNPACKED = 400 * 1024;
 
 function run(file, cwd = project.app) {
