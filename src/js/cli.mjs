@@ -112,6 +112,13 @@ const SHIELD = '\u0000';
 const FRAME_OPTION = /^--(?:from|to)-frame$/;
 
 function readArguments(argv) {
+  // "--from-frame --to-frame ros" would read the option --to-frame as the
+  // convention: a convention never starts with "--", so that is a missing value.
+  argv.forEach((a, i) => {
+    if (FRAME_OPTION.test(a) && argv[i + 1]?.startsWith('--')) {
+      throw new UsageError(`${a} needs a convention name, got the option ${argv[i + 1]}`);
+    }
+  });
   let parsed;
   try {
     parsed = parseArgs({

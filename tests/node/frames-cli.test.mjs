@@ -50,3 +50,16 @@ test('bad conventions are usage errors, before any input is read', async () => {
   assert.equal(r.status, 2);
   assert.match(r.stderr, /--from-frame "\+x\+y" is not three signed axes/);
 });
+
+test('an option where a convention belongs is a usage error naming both, not a convention called --to-frame', async () => {
+  let r = await rotcalc(['quat', '1', '0', '0', '0', '--from-frame', '--to-frame', 'ros']);
+  assert.equal(r.status, 2);
+  assert.equal(r.stdout, '');
+  assert.match(r.stderr, /--from-frame needs a convention name, got the option --to-frame/);
+  r = await rotcalc(['quat', '1', '0', '0', '0', '--from-frame', 'ros', '--to-frame', '--to', 'quat']);
+  assert.equal(r.status, 2);
+  assert.match(r.stderr, /--to-frame needs a convention name, got the option --to\b/);
+  // A signed-axes convention starts with one dash and stays a value.
+  r = await rotcalc(['quat', '1', '0', '0', '0', '--from-frame', '-y+z+x', '--to-frame', 'unity', '--to', 'quat', '--format', 'csv']);
+  assert.equal(r.status, 0, r.stderr);
+});
