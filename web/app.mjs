@@ -37,7 +37,7 @@ const state = {
   source: 'euler', // the panel it came from
   input: null, // the numbers of the source panel, as typed (or at full precision)
   units: 'deg', order: 'wxyz', digits: '6', seq: 'ZYX', theme: 'auto', tol: 'typed',
-  view: 'main', explain: '0', t: 0.5, cam: [30, 20], ff: 'ros', ft: 'ned',
+  view: 'main', explain: '0', t: 0.5, cam: [30, 20], ff: 'ros', ft: 'ros',
   a: '90°, 0, 0, 1', ak: 'angleAxis', b: '90°, 1, 0, 0', bk: 'angleAxis', v: '1, 0, 0', from: '1, 0, 0', to: '0, 1, 0',
 };
 let previousDigits = '6';
@@ -307,7 +307,25 @@ function render({ keepSource = true } = {}) {
 }
 
 function renderExplain() {
-  if (state.explain === '1' && renderExplanation) renderExplanation($('#explain-body'), state.rotation.explain({ degrees: degrees() }), unit());
+  if (state.explain !== '1' || !renderExplanation) return;
+  const r = state.rotation;
+  const change = chosenChange();
+  let conversion = null;
+  if (change) {
+    const numbers = (rotation) => ({
+      matrix: rotation.toMatrix(), quaternion: rotation.toQuaternion(), angle: rotation.toAngleAxis({ degrees: degrees() }).angle,
+    });
+    conversion = { ...change, before: numbers(r), after: numbers(r.changeBasis(state.ff, state.ft)) };
+  }
+  renderExplanation($('#explain-body'), r.explain({ degrees: degrees() }), unit(), conversion);
+}
+
+/** A new from or to convention: its card, the code, Explain and the 3D view's insets follow. */
+function conventionChanged() {
+  renderFrames(state.rotation);
+  renderCode(state.rotation);
+  renderExplain();
+  changed();
 }
 
 /** After a change of convention: the operands are read in the page's units and order too. */
@@ -402,21 +420,81 @@ function renderRoundTrips(r) {
   }
 }
 
+/**
+ * The change of convention chosen in its card, or null when from = to:
+ * frames.change's P and Q (R' = P R Q^T) with the names.
+ */
+function chosenChange() {
+  if (state.ff === state.ft) return null;
+  try {
+    return { ...frames.change(state.ff, state.ft), from: state.ff, to: state.ft };
+  } catch {
+    return null; // said in the card
+  }
+}
+
 function renderCode(r) {
   if (codeFor) {
+    const urdf = codeFormat === 'urdf'; // only URDF writes rpy
+    const change = chosenChange();
+    if (change) {
+      // The targets that compute nothing (YAML, URDF, JSON) show R' itself.
+      const after = r.changeBasis(state.ff, state.ft);
+      change.result = { quaternion: after.toQuaternion(), json: after.toJSON(), rpy: urdf ? after.toEuler('xyz').angles : undefined };
+    }
     $('#code-text').value = codeFor(codeFormat, {
       quaternion: r.toQuaternion(), matrix: r.toMatrix(), json: r.toJSON(),
-      rpy: codeFormat === 'urdf' ? r.toEuler('xyz').angles : undefined, // only URDF writes rpy
+      rpy: urdf ? r.toEuler('xyz').angles : undefined,
       translation: transform.rotation === r ? transform.translation : null,
+      change,
     });
+    $('#code-change').textContent = change
+      ? `With the change of convention chosen below: the code writes P and Q and converts ${change.from} to ${change.to}, R′ = P R Qᵀ.`
+      : '';
   }
 }
 
 // --------------------------------------------------------------- the 3D view
 
+// The direction names of frames.list() as the letters people write (FLU, RDF).
+const DIRECTION_LETTERS = { forward: 'F', back: 'B', left: 'L', right: 'R', up: 'U', down: 'D' };
+
+/**
+ * The 3D view's corner insets for a chosen change (none when from = to):
+ * each convention's body axes in ros's triad (x forward, y left, z up), the
+ * columns of frames.basis(name, 'ros', { of: 'body' }), and a sentence
+ * saying the same for those who do not see the picture.
+ */
+function renderInsets() {
+  const note = $('#view-conventions');
+  if (state.ff === state.ft) {
+    view.setInsets([]);
+    note.textContent = '';
+    return;
+  }
+  const presets = new Map(frames.list().map((p) => [p.name, p]));
+  const insets = [['from', state.ff], ['to', state.ft]].map(([role, name]) => {
+    const preset = presets.get(name);
+    const M = frames.basis(name, 'ros', { of: 'body' });
+    return {
+      role, name, preset,
+      caption: `${preset.body.directions.map((d) => DIRECTION_LETTERS[d]).join('')}, ${preset.handedness}-handed`,
+      axes: [0, 1, 2].map((j) => [M[0][j], M[1][j], M[2][j]]),
+    };
+  });
+  view.setInsets(insets);
+  const words = ({ role, name, preset }) => {
+    const axes = (side) => side.directions.map((d, i) => `${'xyz'[i]} ${d}`).join(', ');
+    const world = preset.world.axes === preset.body.axes ? '' : `; world ${axes(preset.world)}`;
+    return `${role} ${name} (${world ? 'body ' : ''}${axes(preset.body)}${world}; ${preset.handedness}-handed)`;
+  };
+  note.textContent = `Corner insets: ${insets.map(words).join(' and ')}, each axis drawn in its physical direction: forward, left and up along the reference x, y and z.`;
+}
+
 function changed() {
   scheduleHash();
   if (!view) return;
+  renderInsets();
   const scene = ops?.scene();
   const r = state.rotation;
   if (scene) {
@@ -650,8 +728,8 @@ function buildFramePickers() {
     const select = $(`#${id}`);
     for (const p of presets) select.append(el('option', { value: p.name }, `${p.name} — ${p.description}`));
   }
-  $('#frame-from').addEventListener('change', (e) => { state.ff = e.target.value; renderFrames(state.rotation); scheduleHash(); });
-  $('#frame-to').addEventListener('change', (e) => { state.ft = e.target.value; renderFrames(state.rotation); scheduleHash(); });
+  $('#frame-from').addEventListener('change', (e) => { state.ff = e.target.value; conventionChanged(); });
+  $('#frame-to').addEventListener('change', (e) => { state.ft = e.target.value; conventionChanged(); });
   $('#frame-load').addEventListener('click', () => {
     try {
       load(state.rotation.changeBasis(state.ff, state.ft));
@@ -670,7 +748,7 @@ function renderFrames(r) {
   try {
     const change = frames.change(state.ff, state.ft);
     const mat = (m) => `[${m.map((row) => texts(row).join(' ')).join('; ')}]`;
-    $('#frame-words').textContent = `${change.world === change.body ? `World and body: ${change.world}` : `World ${change.world}, body ${change.body}`}; ` +
+    $('#frame-words').textContent = `${state.ff === state.ft ? 'The same convention: nothing changes (choose another “to”). ' : ''}${change.world === change.body ? `World and body: ${change.world}` : `World ${change.world}, body ${change.body}`}; ` +
       `det P = ${change.determinantP}${change.determinantP < 0 ? ' (the handedness changes: the quaternion\'s vector part turns as a pseudovector, v′ = det(P) P v)' : ''}.`;
     $('#frame-formula').textContent = change.conjugation
       ? `R′ = P R Pᵀ, P = ${mat(change.P)}`

@@ -21,6 +21,7 @@ export class View3D {
     this.yaw = 30; // degrees, about the world z axis
     this.pitch = 20; // degrees above the horizon
     this.scene = { frames: [], axis: null, arcs: [] };
+    this.insets = [];
     this.pending = false;
     this.#listen();
   }
@@ -39,6 +40,17 @@ export class View3D {
    */
   show(scene) {
     this.scene = scene;
+    this.request();
+  }
+
+  /**
+   * Small triads in the top corners, one per coordinate convention:
+   * [{ role: 'from' | 'to', name, caption, axes: [[dx, dy, dz] of x, y, z] }],
+   * each axis its physical direction in the view's reference triad (ros's:
+   * x forward, y left, z up), so it is drawn with the same camera. [] hides them.
+   */
+  setInsets(insets) {
+    this.insets = insets;
     this.request();
   }
 
@@ -90,7 +102,7 @@ export class View3D {
     g.fillStyle = c.bg;
     g.fillRect(0, 0, size, size);
     const half = size / 2;
-    const scale = size * 0.36;
+    const scale = size * (this.insets.length ? 0.33 : 0.36); // room for the insets in the corners
     const cam = this.camera();
     const screen = ([x, y, z], k = 1) => ({ x: half + k * scale * x, y: half - k * scale * y, depth: z });
 
@@ -157,6 +169,65 @@ export class View3D {
       }
     }
     g.setLineDash([]);
+    this.#paintInsets(g, size, cam, c);
+  }
+
+  /** The conventions' triads, and what was drawn as data-insets (read by the browser tests). */
+  #paintInsets(g, size, cam, c) {
+    const drawn = [];
+    const width = Math.max(96, Math.min(124, size * 0.28));
+    const radius = width * 0.3;
+    const colours = [c.x, c.y, c.z];
+    this.insets.forEach((inset, k) => {
+      const left = k === 0 ? 4 : size - width - 4;
+      const top = 4;
+      const height = radius * 2 + 60;
+      g.fillStyle = c.bg;
+      g.strokeStyle = c.grid;
+      g.lineWidth = 1;
+      g.beginPath();
+      g.rect(left + 0.5, top + 0.5, width - 1, height - 1);
+      g.fill();
+      g.stroke();
+      g.fillStyle = c.fg;
+      g.textAlign = 'center';
+      g.textBaseline = 'alphabetic';
+      g.font = 'bold 12px system-ui, sans-serif';
+      g.fillText(`${inset.role} ${inset.name}`, left + width / 2, top + 14, width - 6);
+      g.font = '11px system-ui, sans-serif';
+      g.fillText(inset.caption, left + width / 2, top + height - 6, width - 6);
+      const cx = left + width / 2;
+      const cy = top + 32 + radius; // room for a letter above an axis pointing up
+      const view = inset.axes.map((d) => cam.apply(d)); // x right, y up, depth
+      const axes = view.map(([vx, vy, depth], i) => ({ i, vx, vy, depth })).sort((p, q) => p.depth - q.depth); // far first
+      g.lineCap = 'round';
+      g.font = 'bold 13px system-ui, sans-serif';
+      g.textBaseline = 'middle';
+      for (const { i, vx, vy } of axes) {
+        const tip = { x: cx + radius * vx, y: cy - radius * vy };
+        g.strokeStyle = colours[i];
+        g.fillStyle = colours[i];
+        g.lineWidth = 2.5;
+        g.beginPath();
+        g.moveTo(cx, cy);
+        g.lineTo(tip.x, tip.y);
+        g.stroke();
+        g.beginPath();
+        g.arc(tip.x, tip.y, 2.5, 0, 2 * Math.PI);
+        g.fill();
+        // The letter beyond the tip, or beside the centre for an axis seen end-on.
+        const length = Math.hypot(vx, vy);
+        const [ux, uy] = length > 0.2 ? [vx / length, vy / length] : [0.7, 0.7];
+        g.fillText(NAMES[i], tip.x + 9 * ux, tip.y - 9 * uy);
+      }
+      g.textAlign = 'start';
+      g.textBaseline = 'alphabetic';
+      drawn.push({
+        role: inset.role, name: inset.name, caption: inset.caption,
+        axes: inset.axes.map((d, i) => ({ letter: NAMES[i], direction: d, screen: view[i].slice(0, 2) })),
+      });
+    });
+    this.canvas.dataset.insets = JSON.stringify(drawn);
   }
 
   #listen() {

@@ -17,7 +17,7 @@ import { glMatrix, mat3, quat } from 'gl-matrix';
 import { init } from '../../src/js/index.mjs';
 import { FORMATS, codeFor } from '../../web/code.mjs';
 
-const { Rotation } = await init();
+const { Rotation, frames } = await init();
 const TOL = 1e-15;
 // Debian's Python, where python3-scipy lives; the python3 on PATH may be
 // another one (pyenv) without SciPy.
@@ -405,4 +405,212 @@ test('JSON: rotcalc reads its own snippet back to the same rotation', () => {
     assertExact(json.quaternion, r.quaternion, `JSON, ${name}: quaternion [w, x, y, z]`);
     assert.ok(Rotation.fromQuaternion(json.quaternion).equals(rotation), name);
   }
+});
+
+// ------------------------------------------- with a change of convention
+// The page passes frames.change(from, to) with the names and, for the targets
+// that compute nothing, the facade's R'. Every expectation below is derived
+// by hand from the conventions' axes (docs/API.md), never from rotcalc:
+// ros: world x east, y north, z up; body x forward, y left, z up; at rest the
+// body faces east. ned: world x north, y east, z down; body x forward, y right,
+// z down. unity (left-handed): x right, y up, z forward, for world and body.
+
+const H = Math.SQRT1_2;
+const deg = { degrees: true };
+// P and Q: v_to = P v_from. ros -> ned: world (e, n, u) -> (n, e, -u); body (f, l, u) -> (f, -l, -u).
+// ros -> unity: (f, l, u) -> (right, up, forward) = (-l, u, f), for world and body alike.
+const P_ROS_NED = [[0, 1, 0], [1, 0, 0], [0, 0, -1]];
+const Q_ROS_NED = [[1, 0, 0], [0, -1, 0], [0, 0, -1]];
+const P_ROS_UNITY = [[0, -1, 0], [0, 0, 1], [1, 0, 0]];
+const CONVERSIONS = [
+  // At rest in ros the body faces east: in ned forward is east (its y), right is
+  // south (-x), down is its z: columns (0, 1, 0), (-1, 0, 0), (0, 0, 1), a yaw of +90°.
+  { name: 'ros identity -> ned', from: 'ros', to: 'ned', r: Rotation.identity(),
+    P: P_ROS_NED, Q: Q_ROS_NED, matrix: [[0, -1, 0], [1, 0, 0], [0, 0, 1]], quaternion: [H, 0, 0, H] },
+  // Yaw +90° in ros faces north: forward = north, right = east, down = down, ned's axes: the identity.
+  { name: 'ros yaw +90° -> ned', from: 'ros', to: 'ned', r: Rotation.fromEuler('ZYX', [90, 0, 0], deg),
+    P: P_ROS_NED, Q: Q_ROS_NED, matrix: [[1, 0, 0], [0, 1, 0], [0, 0, 1]], quaternion: [1, 0, 0, 0] },
+  // Roll +90° in ros: forward = east, left = up, up = south. In ned: forward = east (0, 1, 0),
+  // right = down (0, 0, 1), down = north (1, 0, 0): 120° about (1, 1, 1), q = (1/2, 1/2, 1/2, 1/2).
+  { name: 'ros roll +90° -> ned', from: 'ros', to: 'ned', r: Rotation.fromAngleAxis(90, [1, 0, 0], deg),
+    P: P_ROS_NED, Q: Q_ROS_NED, matrix: [[0, 0, 1], [1, 0, 0], [0, 1, 0]], quaternion: [0.5, 0.5, 0.5, 0.5] },
+  // Yaw +90° in ros: forward = left (+y), left = back, up = up. In unity's (right, up, forward) = (-y, z, x):
+  // body right = +x -> (0, 0, 1), up -> (0, 1, 0), forward = +y -> (-1, 0, 0): Ry(-90°),
+  // q = (cos 45°, 0, -sin 45°, 0): left-handed unity says -90° about up.
+  { name: 'ros yaw +90° -> unity', from: 'ros', to: 'unity', r: Rotation.fromEuler('ZYX', [90, 0, 0], deg),
+    P: P_ROS_UNITY, Q: P_ROS_UNITY, matrix: [[0, 0, -1], [0, 1, 0], [1, 0, 0]], quaternion: [H, 0, -H, 0] },
+].map((c) => {
+  const after = c.r.changeBasis(c.from, c.to);
+  const change = {
+    ...frames.change(c.from, c.to), from: c.from, to: c.to,
+    result: { quaternion: after.toQuaternion(), json: after.toJSON(), rpy: after.toEuler('xyz').angles },
+  };
+  return { ...c, input: { ...input(c.r), change } };
+});
+
+test('converted snippets write P and Q as exact integers and the formula; without a change nothing is added', () => {
+  for (const c of CONVERSIONS) {
+    for (const { id } of FORMATS) {
+      const code = codeFor(id, c.input);
+      if (id !== 'json') {
+        assert.match(code, new RegExp(`${c.from} -> ${c.to}: R' = P R Q\\^T`), `${id}, ${c.name}: the formula`);
+      }
+      // P and Q as integers, in the target's own way of writing a matrix row by row.
+      for (const M of [c.P, c.Q]) {
+        const forms = [JSON.stringify(M), JSON.stringify(M).replace(/,/g, ', '), M.flat().join(', '), M.map((row) => row.join(' ')).join('; '),
+          M.map((row) => [...row, 0].join(', ')).join(',  ')];
+        assert.ok(forms.some((f) => code.includes(f)), `${id}, ${c.name}: ${JSON.stringify(M)} written exactly\n${code}`);
+      }
+      assert.doesNotMatch(codeFor(id, { ...c.input, change: null }), /P R Q|\bP =|P @/, `${id} without a change`);
+    }
+    assert.ok(codeFor('scipy', c.input).includes(`P = np.array(${JSON.stringify(c.P).replace(/,/g, ', ')})`), c.name);
+    assert.ok(codeFor('scipy', c.input).includes(`Q = np.array(${JSON.stringify(c.Q).replace(/,/g, ', ')})`), c.name);
+    assert.ok(codeFor('eigen', c.input).includes(`P << ${c.P.flat().join(', ')};`), c.name);
+    assert.ok(codeFor('tf2cpp', c.input).includes(`const tf2::Matrix3x3 Q(${c.Q.flat().join(', ')});`), c.name);
+  }
+  // P = Q is said to be a conjugation; the left-handed change says det = -1 and the pseudovector rule.
+  const unity = codeFor('numpy', CONVERSIONS[3].input);
+  assert.match(unity, /P = Q: a conjugation/);
+  assert.match(unity, /det P = det Q = -1[^]*v' = det\(P\) P v/);
+  assert.doesNotMatch(codeFor('numpy', CONVERSIONS[0].input), /conjugation|det P/);
+});
+
+test('converted SciPy, NumPy and tf2 Python run in /usr/bin/python3 and give R\' as derived by hand', () => {
+  const jobs = CONVERSIONS.flatMap((c) => [
+    { code: codeFor('scipy', c.input), result: '[r.as_matrix().tolist(), r.as_quat().tolist()]' },
+    { code: codeFor('numpy', c.input), result: '[R.tolist(), P.tolist(), Q.tolist()]' },
+    { code: codeFor('tf2py', c.input), result: '[[q.x, q.y, q.z, q.w], R.tolist()]' },
+  ]);
+  const results = python(jobs);
+  CONVERSIONS.forEach((c, k) => {
+    const [scipy, numpy, tf2py] = results.slice(3 * k, 3 * k + 3);
+    assertMatrix(scipy[0], c.matrix, `SciPy, ${c.name}`);
+    assertQuaternion(scipy[1], xyzw(c.quaternion), `SciPy, ${c.name}: as_quat`);
+    // A signed permutation on both sides only moves and negates entries of R: exact.
+    assertMatrix(numpy[0], c.matrix, `NumPy, ${c.name}: P R Q^T`);
+    assert.deepEqual([numpy[1], numpy[2]], [c.P, c.Q], `NumPy, ${c.name}: P and Q`);
+    assertQuaternion(tf2py[0], xyzw(c.quaternion), `tf2 Python, ${c.name}: Quaternion fields`);
+    assertMatrix(tf2py[1], c.matrix, `tf2 Python, ${c.name}`);
+  });
+});
+
+test('converted NumPy with a pasted translation moves it as a world vector, t\' = P t', () => {
+  const c = CONVERSIONS[0];
+  // (1, 2, 3) in ros (east 1, north 2, up 3) is (north 2, east 1, down -3) in ned.
+  const [[T]] = [python([{ code: codeFor('numpy', { ...c.input, translation: [1, 2, 3] }), result: '[T.tolist()]' }])[0]];
+  assert.deepEqual(T, [[0, -1, 0, 2], [1, 0, 0, 1], [0, 0, 1, -3], [0, 0, 0, 1]]);
+});
+
+// tf2's Matrix3x3 beyond the quaternion constructor: the 9-number row-major
+// constructor, the product, transpose and getRotation, as in tf2/LinearMath.
+const TF2_STUB_CHANGE = {
+  ...TF2_STUB,
+  'tf2/LinearMath/Matrix3x3.h': `#pragma once
+#include <array>
+#include <Eigen/Geometry>
+#include "tf2/LinearMath/Quaternion.h"
+namespace tf2 {
+class Matrix3x3 {
+ public:
+  explicit Matrix3x3(const Quaternion& q) {
+    const Eigen::Matrix3d m = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) rows_[i][j] = m(i, j);
+  }
+  Matrix3x3(double xx, double xy, double xz, double yx, double yy, double yz, double zx, double zy, double zz)
+      : rows_{{{xx, xy, xz}, {yx, yy, yz}, {zx, zy, zz}}} {}
+  const std::array<double, 3>& operator[](int i) const { return rows_[i]; }
+  Matrix3x3 transpose() const {
+    return Matrix3x3(rows_[0][0], rows_[1][0], rows_[2][0], rows_[0][1], rows_[1][1], rows_[2][1], rows_[0][2], rows_[1][2], rows_[2][2]);
+  }
+  Matrix3x3 operator*(const Matrix3x3& b) const {
+    Matrix3x3 c = *this;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) c.rows_[i][j] = rows_[i][0] * b[0][j] + rows_[i][1] * b[1][j] + rows_[i][2] * b[2][j];
+    return c;
+  }
+  void getRotation(Quaternion& q) const {
+    Eigen::Matrix3d m;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m(i, j) = rows_[i][j];
+    const Eigen::Quaterniond e(m);
+    q = Quaternion(e.x(), e.y(), e.z(), e.w());
+  }
+ private:
+  std::array<std::array<double, 3>, 3> rows_;
+};
+}  // namespace tf2
+`,
+};
+
+test('converted Eigen and tf2 C++ compile and run with g++; R and the converted q are as derived by hand', () => {
+  const block = (id, at) => CONVERSIONS.map((c) => `{\n${cppParts(codeFor(id, c.input)).body}\n${PRINT_R(at)}\n` +
+    `std::printf("%.17g %.17g %.17g %.17g 0 0 0 0 0\\n", q.w(), q.x(), q.y(), q.z());\n}`).join('\n');
+  const check = (printed, what) => {
+    assert.equal(printed.length, 2 * CONVERSIONS.length);
+    CONVERSIONS.forEach((c, k) => {
+      assertMatrix(printed[2 * k], c.matrix, `${what}, ${c.name}: R`);
+      assertQuaternion(printed[2 * k + 1].flat().slice(0, 4), c.quaternion, `${what}, ${c.name}: q (w, x, y, z)`);
+    });
+  };
+  const eigen = cppParts(codeFor('eigen', CONVERSIONS[0].input)).includes;
+  check(cpp(`${eigen}\n#include <cstdio>\nint main() {\n${block('eigen', (i, j) => `R(${i}, ${j})`)}\n}\n`), 'Eigen');
+  const tf2 = cppParts(codeFor('tf2cpp', CONVERSIONS[0].input)).includes;
+  check(cpp(`${tf2}\n#include <cstdio>\nint main() {\n${block('tf2cpp', (i, j) => `R[${i}][${j}]`)}\n}\n`, TF2_STUB_CHANGE), 'tf2 C++');
+});
+
+test('converted three.js and gl-matrix run in Node and give q\' as derived by hand', () => {
+  glMatrix.setMatrixArrayType(Array);
+  for (const c of CONVERSIONS) {
+    const object = new THREE.Object3D();
+    vm.runInNewContext(codeFor('three', c.input), { THREE, object });
+    const q = object.quaternion;
+    assertQuaternion([q.x, q.y, q.z, q.w], xyzw(c.quaternion), `three.js, ${c.name}`);
+    assertMatrix(rowsOf4(new THREE.Matrix4().makeRotationFromQuaternion(q).elements), c.matrix, `three.js, ${c.name}: its matrix`);
+    const g = vm.runInNewContext(`${codeFor('glmatrix', c.input)}\nq;`, { quat, mat3 });
+    assertQuaternion([...g], xyzw(c.quaternion), `gl-matrix, ${c.name}`);
+  }
+});
+
+test('converted MATLAB: R, P and Q read back exactly, and P * R * Q\' is R\' as derived by hand', () => {
+  const read = (code, name) => {
+    const m = code.match(new RegExp(`^${name} = \\[([^\\]]*)\\];$`, 'm'));
+    assert.ok(m, `a line ${name} = [...];\n${code}`);
+    return m[1].split(';').map((row) => row.trim().split(/\s+/).map(Number));
+  };
+  const times = (a, b) => a.map((row) => b[0].map((_, j) => row.reduce((sum, v, k) => sum + v * b[k][j], 0)));
+  for (const c of CONVERSIONS) {
+    const code = codeFor('matlab', c.input);
+    const R = read(code, 'R');
+    R.forEach((row, i) => assertExact(row, c.input.matrix[i], `MATLAB, ${c.name}: row ${i} of R`));
+    assert.deepEqual([read(code, 'P'), read(code, 'Q')], [c.P, c.Q], `MATLAB, ${c.name}: P and Q`);
+    assert.match(code, /^R = P \* R \* Q';$/m);
+    assert.match(code, /^q = quaternion\(R, 'rotmat', 'point'\);$/m);
+    // What MATLAB does with the lines above.
+    const Qt = c.Q[0].map((_, j) => c.Q.map((row) => row[j]));
+    assertMatrix(times(times(c.P, R), Qt), c.matrix, `MATLAB, ${c.name}: P R Q'`);
+  }
+});
+
+test('converted ROS YAML, URDF and JSON show R\' (they compute nothing) with P, Q and the rotation before', () => {
+  const urdfJobs = [];
+  for (const c of CONVERSIONS) {
+    const yaml = codeFor('ros', c.input);
+    const fields = Object.fromEntries([...yaml.matchAll(/^ {2}([xyzw]): (\S+)$/gm)].map((m) => [m[1], Number(m[2])]));
+    assertQuaternion([fields.w, fields.x, fields.y, fields.z], c.quaternion, `ROS YAML, ${c.name}`);
+    assert.ok(yaml.includes(`# P = ${JSON.stringify(c.P).replace(/,/g, ', ')}`), `ROS YAML, ${c.name}: P\n${yaml}`);
+    assert.match(yaml, new RegExp(`# in ${c.from}: x `));
+    const json = JSON.parse(codeFor('json', c.input));
+    assertQuaternion(json.quaternion, c.quaternion, `JSON, ${c.name}`);
+    assert.deepEqual([json.changeBasis.P, json.changeBasis.Q, json.changeBasis.formula], [c.P, c.Q, "R' = P R Q^T"]);
+    assertExact(json.changeBasis.quaternionBefore, c.input.quaternion, `JSON, ${c.name}: before`);
+    const urdf = codeFor('urdf', c.input);
+    assert.match(urdf, /P = \[\[/);
+    const rpy = urdf.match(/<origin xyz="0 0 0" rpy="([^"]*)"\/>/)[1].split(' ').map(Number);
+    urdfJobs.push({
+      code: `from scipy.spatial.transform import Rotation\nS = Rotation.from_euler('xyz', ${JSON.stringify(rpy)}).as_matrix()`,
+      result: 'S.tolist()',
+    });
+  }
+  python(urdfJobs).forEach((S, k) => assertMatrix(S, CONVERSIONS[k].matrix, `URDF, ${CONVERSIONS[k].name}: rpy of R'`));
 });
