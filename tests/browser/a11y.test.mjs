@@ -42,6 +42,11 @@ for (const [size, viewport] of Object.entries(SIZES)) {
       await page.locator('#explain summary').click();
       assert.equal(await page.locator('#explain').evaluate((d) => d.open), true);
       assert.deepEqual(await violations(page), [], 'explanation open');
+      // A change of convention: the 3D view's insets and their sentence, the code's note, Explain's step 7.
+      await page.locator('#frame-to').selectOption('unity');
+      await page.locator('#explain-body h3', { hasText: 'From ros to unity' }).waitFor();
+      assert.notEqual(await page.locator('#view-conventions').innerText(), '');
+      assert.deepEqual(await violations(page), [], 'a change of convention chosen');
       // An invalid value: the field's error, the other panels marked "last valid".
       await page.locator('#panel-euler input[data-field]').first().fill('1.2.3');
       await page.locator('#op-a [data-op-text]').fill('not a rotation');

@@ -530,6 +530,8 @@ test('coordinate conventions: ROS (ENU world, FLU body) to NED and OpenCV, deriv
   await fresh();
   // ROS's world is x east, y north, z up; NED's x north, y east, z down; the bodies FLU and FRD.
   // The identity in ROS faces east; in NED that is yaw +90° about down: q = (cos 45°, 0, 0, sin 45°).
+  assert.equal(await page.locator('#frame-to').inputValue(), 'ros', 'no change chosen until one is');
+  await page.locator('#frame-to').selectOption('ned');
   await type('euler', [0, 0, 0]);
   assert.equal(await textOf('#frame-result'), 'In ned: q = [0.707107, 0, 0, 0.707107] (w, x, y, z)');
   assert.equal(await textOf('#frame-formula'), 'R′ = P R Qᵀ, P = [0 1 0; 1 0 0; 0 0 -1], Q = [1 0 0; 0 -1 0; 0 0 -1]');
@@ -550,6 +552,135 @@ test('coordinate conventions: ROS (ENU world, FLU body) to NED and OpenCV, deriv
   await page.locator('#frame-to').selectOption('unity');
   assert.match(await textOf('#frame-words'), /det P = -1 \(the handedness changes/);
   assert.match(await textOf('#frame-result'), /^In unity: q = \[/);
+});
+
+/** What the 3D view drew in its corner insets (its data-insets), after the next frame. */
+async function insets(expected) {
+  await page.waitForFunction((names) => JSON.stringify(JSON.parse(document.querySelector('#view').dataset.insets ?? '[]').map((i) => i.name)) === names,
+    JSON.stringify(expected));
+  return JSON.parse(await page.locator('#view').getAttribute('data-insets'));
+}
+
+/** Each inset axis as "letter: physical direction -> screen direction (x right, y up)", rounded off 1e-12. */
+const drawn = (inset) => inset.axes.map((a) => `${a.letter}: ${a.direction.map((v) => v + 0).join(' ')} -> ${a.screen.map((v) => Math.round(v * 1e12) / 1e12 + 0).join(' ')}`);
+
+test('a chosen change of convention in the 3D view, the copied code and Explain, derived by hand', async () => {
+  await fresh();
+  // No change chosen: no insets, and the code is the plain snippet.
+  assert.deepEqual(await insets([]), []);
+  await page.locator('#code-buttons button[data-format="scipy"]').click();
+  assert.doesNotMatch(await page.locator('#code-text').inputValue(), /P = |R' = P R Q/);
+  // The camera through its keys: Home is yaw 30°, pitch 20°; → turns yaw by −5°, ↓ pitch by −5°.
+  // At yaw 0, pitch 0 the view is Rx(−90°): x right, z up on screen, y straight into it.
+  await page.locator('#view').focus();
+  await page.keyboard.press('Home');
+  for (let k = 0; k < 6; ++k) await page.keyboard.press('ArrowRight');
+  for (let k = 0; k < 4; ++k) await page.keyboard.press('ArrowDown');
+  await page.locator('#frame-to').selectOption('ned');
+  let [from, to] = await insets(['ros', 'ned']);
+  // ros: x forward, y left, z up. ned's body: x forward, y right, z down, in the same physical triad.
+  assert.deepEqual([from.role, from.caption, to.role, to.caption], ['from', 'FLU, right-handed', 'to', 'FRD, right-handed']);
+  assert.deepEqual(drawn(from), ['x: 1 0 0 -> 1 0', 'y: 0 1 0 -> 0 0', 'z: 0 0 1 -> 0 1']);
+  assert.deepEqual(drawn(to), ['x: 1 0 0 -> 1 0', 'y: 0 -1 0 -> 0 0', 'z: 0 0 -1 -> 0 -1']);
+  // Yaw +90° (← six times by 15° with Shift): Rz(−90°) then Rx(−90°) takes (x, y, z) to (y, z, x) on screen:
+  // left points right, forward straight out of the screen.
+  for (let k = 0; k < 6; ++k) await page.keyboard.press('Shift+ArrowLeft');
+  await page.waitForFunction(() => /"screen":\[1,/.test(document.querySelector('#view').dataset.insets));
+  [from, to] = await insets(['ros', 'ned']);
+  assert.deepEqual(drawn(from), ['x: 1 0 0 -> 0 0', 'y: 0 1 0 -> 1 0', 'z: 0 0 1 -> 0 1']);
+  assert.deepEqual(drawn(to), ['x: 1 0 0 -> 0 0', 'y: 0 -1 0 -> -1 0', 'z: 0 0 -1 -> 0 -1']);
+  assert.match(await textOf('#view-conventions'),
+    /^Corner insets: from ros \(x forward, y left, z up; right-handed\) and to ned \(body x forward, y right, z down; world x north, y east, z down; right-handed\)/);
+  // The insets are really painted: each corner holds pixels of the x, y and z colours.
+  const painted = await page.locator('#view').evaluate((canvas) => {
+    const ratio = canvas.width / canvas.clientWidth;
+    const g = canvas.getContext('2d');
+    const style = getComputedStyle(canvas);
+    // The three colours as pixels (one read of a scratch canvas), then one read of the view.
+    const scratch = document.createElement('canvas').getContext('2d');
+    ['--view-x', '--view-y', '--view-z'].forEach((name, i) => { scratch.fillStyle = style.getPropertyValue(name).trim(); scratch.fillRect(i, 0, 1, 1); });
+    const swatch = scratch.getImageData(0, 0, 3, 1).data;
+    const colours = [0, 1, 2].map((i) => [swatch[4 * i], swatch[4 * i + 1], swatch[4 * i + 2]]);
+    const side = Math.round(96 * ratio);
+    const { data } = g.getImageData(0, 0, canvas.width, side);
+    return [0, canvas.width - side].map((left) => colours.map((c) => {
+      let n = 0;
+      for (let row = 0; row < side; ++row) {
+        for (let col = left; col < left + side; ++col) {
+          const k = 4 * (row * canvas.width + col);
+          if (Math.abs(data[k] - c[0]) + Math.abs(data[k + 1] - c[1]) + Math.abs(data[k + 2] - c[2]) < 30) ++n;
+        }
+      }
+      return n;
+    }));
+  });
+  for (const counts of painted) assert.ok(counts.every((n) => n > 20), `pixels of x, y, z in each corner: ${JSON.stringify(painted)}`);
+
+  // The copied code writes P and Q and applies R' = P R Q^T (P: world (e, n, u) -> (n, e, -u), Q: body (f, l, u) -> (f, -l, -u)).
+  await type('euler', [0, 0, 0]);
+  await page.locator('#code-buttons button[data-format="scipy"]').click();
+  const code = await page.locator('#code-text').inputValue();
+  assert.equal(await page.evaluate(() => navigator.clipboard.readText()), code);
+  assert.match(code, /^r = Rotation\.from_quat\(\[0, 0, 0, 1\]\) {2}# in ros$/m);
+  assert.match(code, /ros -> ned: R' = P R Q\^T/);
+  assert.match(code, /^P = np\.array\(\[\[0, 1, 0\], \[1, 0, 0\], \[0, 0, -1\]\]\)$/m);
+  assert.match(code, /^Q = np\.array\(\[\[1, 0, 0\], \[0, -1, 0\], \[0, 0, -1\]\]\)$/m);
+  assert.match(code, /^r = Rotation\.from_matrix\(P @ r\.as_matrix\(\) @ Q\.T\) {2}# in ned$/m);
+  assert.match(await textOf('#code-change'), /converts ros to ned, R′ = P R Qᵀ/);
+  await page.locator('#code-buttons button[data-format="eigen"]').click();
+  assert.match(await page.locator('#code-text').inputValue(), /^P << 0, 1, 0, 1, 0, 0, 0, 0, -1;$/m);
+
+  // Explain: step 7 with P, Q and R' = P R Q^T of the identity: ros's rest faces east, ned's yaw +90°.
+  await page.locator('#explain summary').click();
+  const step = page.locator('#explain-body li', { hasText: '7. From ros to ned' });
+  await step.waitFor();
+  const cells = (label) => step.locator(`table[aria-label="${label}"] td`).allInnerTexts();
+  assert.deepEqual(await cells('P, the world\'s change of coordinates'), ['0', '1', '0', '1', '0', '0', '0', '0', '-1']);
+  assert.deepEqual(await cells('Q, the body\'s change of coordinates'), ['1', '0', '0', '0', '-1', '0', '0', '0', '-1']);
+  assert.deepEqual(await cells('R prime'), ['0', '-1', '0', '1', '0', '0', '0', '0', '1']);
+  let words = await step.innerText();
+  assert.match(words, /R′ = P R Qᵀ/);
+  assert.match(words, /P ≠ Q: world and body change differently \(with P = Q it would be a conjugation/);
+  assert.match(words, /q = \[1, 0, 0, 0\] becomes q′ = \[0\.707107, 0, 0, 0\.707107\]/);
+  assert.match(words, /u′ = det\(P\) P u/);
+  assert.match(words, /opposite handedness \(det P ≠ det Q\) have no proper answer/);
+
+  // Unity (left-handed, x right, y up, z forward, world and body alike): a conjugation with det P = -1.
+  await page.locator('#frame-to').selectOption('unity');
+  [from, to] = await insets(['ros', 'unity']);
+  assert.equal(to.caption, 'RUF, left-handed');
+  assert.deepEqual(drawn(to).map((t) => t.split(' ->')[0]), ['x: 0 -1 0', 'y: 0 0 1', 'z: 1 0 0']);
+  const unity = page.locator('#explain-body li', { hasText: '7. From ros to unity' });
+  await unity.waitFor();
+  words = await unity.innerText();
+  assert.match(words, /P = Q: a conjugation, R′ = P R Pᵀ/);
+  assert.match(words, /det P = det Q = −1: the handedness changes/);
+  // (f, l, u) -> (-l, u, f): P's rows.
+  assert.deepEqual(await unity.locator('table[aria-label="P, the world\'s change of coordinates"] td').allInnerTexts(), ['0', '-1', '0', '0', '0', '1', '1', '0', '0']);
+  assert.match(await page.locator('#code-text').inputValue(), /Here P = Q: a conjugation/);
+
+  // Back to no change: no insets, no step 7, the plain snippet.
+  await page.locator('#frame-to').selectOption('ros');
+  assert.deepEqual(await insets([]), []);
+  assert.equal(await page.locator('#explain-body li', { hasText: '7. From' }).count(), 0);
+  assert.doesNotMatch(await page.locator('#code-text').inputValue(), /P << |R' = P R Q/);
+  assert.equal(await textOf('#view-conventions'), '');
+});
+
+test('screenshots of the conventions\' insets at 1366×900 and 390×844, light and dark', async () => {
+  mkdirSync(SHOTS, { recursive: true });
+  for (const [width, height] of [[1366, 900], [390, 844]]) {
+    for (const scheme of ['light', 'dark']) {
+      const ctx = await env.browser.newContext({ viewport: { width, height }, colorScheme: scheme });
+      const p = watch(await ctx.newPage(), problems);
+      await p.goto(`${env.url}web/#ff=unity&ft=ned`);
+      await p.waitForSelector('body[data-ready="true"]');
+      await p.waitForFunction(() => (document.querySelector('#view').dataset.insets ?? '').includes('ned'));
+      assert.ok(await p.evaluate(() => document.documentElement.scrollWidth) <= width);
+      await p.locator('#view-card').screenshot({ path: join(SHOTS, `conventions-${width}-${scheme}.png`) });
+      await ctx.close();
+    }
+  }
 });
 
 test('the whole run had no console error, uncaught exception or dialog', () => {
