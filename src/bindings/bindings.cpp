@@ -7,6 +7,7 @@
 #include <emscripten/bind.h>
 
 #include <cstdint>
+#include <cstdlib>
 
 #include "core/batch.hpp"
 #include "core/explain.hpp"
@@ -170,6 +171,34 @@ int basis_between(Address from, Address to, double tolerance, Address P, Address
 int change_basis(Address q, std::size_t n, Address P, Address Q, double tolerance, Address o) {
   return report(rotcalc::change_basis(in(q), n, in(P), in(Q), tolerance, out(o)));
 }
+
+// A representation in one int: kind | axis0 << 4 | axis1 << 6 | axis2 << 8 |
+// intrinsic << 10 (the axes and order matter for Euler angles only).
+rotcalc::Representation representation(int code) {
+  rotcalc::Representation r;
+  r.kind = static_cast<rotcalc::Kind>(code & 15);
+  r.seq = sequence((code >> 4) & 3, (code >> 6) & 3, (code >> 8) & 3, (code >> 10) & 1);
+  return r;
+}
+int convert(int from, Address i, std::size_t n, int to, bool scalar_first, double scale,
+            double tolerance, bool orthonormalize, Address o) {
+  rotcalc::ConvertOptions options;
+  options.scalar_first = scalar_first;
+  options.scale = scale;
+  options.tolerance = tolerance;
+  options.orthonormalize = orthonormalize;
+  return report(
+      rotcalc::convert(representation(from), in(i), n, representation(to), options, out(o)));
+}
+
+// Arrays the caller keeps in WASM memory (the facade's HeapArray and
+// RotationArray's quaternions): 16-byte aligned blocks of doubles.
+// 0 when memory cannot grow that far (the facade checks the length first).
+Address heap_alloc(std::size_t doubles) {
+  const std::size_t bytes = ((doubles ? doubles : 1) * 8 + 15) & ~std::size_t{15};
+  return reinterpret_cast<Address>(std::aligned_alloc(16, bytes));
+}
+void heap_free(Address a) { std::free(reinterpret_cast<void*>(a)); }
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(rotcalc) {
@@ -223,6 +252,9 @@ EMSCRIPTEN_BINDINGS(rotcalc) {
   function("apply_checked", &apply_checked);
   function("basis_between", &basis_between);
   function("change_basis", &change_basis);
+  function("convert", &convert);
+  function("heap_alloc", &heap_alloc);
+  function("heap_free", &heap_free);
 
   // The page's explain view, raw quaternion norms, gimbal-lock families
   // (core/explain.hpp).

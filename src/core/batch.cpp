@@ -1,6 +1,7 @@
 #include "core/batch.hpp"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 
 // Hand-written WASM SIMD for the functions marked ROTCALC_SIMD_FN (CMake
@@ -22,6 +23,11 @@
 #include "core/quaternion.hpp"
 #include "core/random.hpp"
 #include "core/rotation_vector.hpp"
+
+// The kernels that convert() composes are kept out of line: inlined into
+// both their binding and convert() they were 5 KB more of WASM, for a call
+// saved per chunk.
+#define ROTCALC_KERNEL __attribute__((noinline))
 
 namespace rotcalc {
 
@@ -53,7 +59,7 @@ void to_units(double* out, std::size_t n, std::size_t stride, std::size_t count,
 
 }  // namespace
 
-BatchResult from_quaternions(const double* in, std::size_t n, bool scalar_first, double* q) {
+ROTCALC_KERNEL BatchResult from_quaternions(const double* in, std::size_t n, bool scalar_first, double* q) {
   for (std::size_t i = 0; i < n; ++i) {
     const double* p = in + 4 * i;
     const Quaternion raw = scalar_first ? Quaternion{p[0], p[1], p[2], p[3]}
@@ -66,7 +72,7 @@ BatchResult from_quaternions(const double* in, std::size_t n, bool scalar_first,
   return {};
 }
 
-BatchResult from_matrices(const double* in, std::size_t n, double tolerance, bool orthonormalize,
+ROTCALC_KERNEL BatchResult from_matrices(const double* in, std::size_t n, double tolerance, bool orthonormalize,
                           double* q, double* distance) {
   for (std::size_t i = 0; i < n; ++i) {
     const Matrix3 M = Eigen::Map<const RowMajor3>(in + 9 * i);
@@ -92,7 +98,7 @@ BatchResult from_matrices(const double* in, std::size_t n, double tolerance, boo
   return {};
 }
 
-BatchResult from_angle_axis(const double* in, std::size_t n, double scale, double* q) {
+ROTCALC_KERNEL BatchResult from_angle_axis(const double* in, std::size_t n, double scale, double* q) {
   for (std::size_t i = 0; i < n; ++i) {
     const double* p = in + 4 * i;
     Quaternion r;
@@ -103,7 +109,7 @@ BatchResult from_angle_axis(const double* in, std::size_t n, double scale, doubl
   return {};
 }
 
-BatchResult from_rotation_vectors(const double* in, std::size_t n, double scale, double* q) {
+ROTCALC_KERNEL BatchResult from_rotation_vectors(const double* in, std::size_t n, double scale, double* q) {
   for (std::size_t i = 0; i < n; ++i) {
     Quaternion r;
     const Status s = quaternion_from_rotation_vector(load3(in + 3 * i), scale, r);
@@ -113,7 +119,7 @@ BatchResult from_rotation_vectors(const double* in, std::size_t n, double scale,
   return {};
 }
 
-BatchResult from_euler(const EulerSequence& seq, const double* in, std::size_t n, double scale,
+ROTCALC_KERNEL BatchResult from_euler(const EulerSequence& seq, const double* in, std::size_t n, double scale,
                        double* q) {
   for (std::size_t i = 0; i < n; ++i) {
     Quaternion r;
@@ -124,7 +130,7 @@ BatchResult from_euler(const EulerSequence& seq, const double* in, std::size_t n
   return {};
 }
 
-void to_quaternions(const double* q, std::size_t n, bool scalar_first, double* out) {
+ROTCALC_KERNEL void to_quaternions(const double* q, std::size_t n, bool scalar_first, double* out) {
   for (std::size_t i = 0; i < n; ++i) {
     const double* p = q + 4 * i;
     double* o = out + 4 * i;
@@ -136,12 +142,12 @@ void to_quaternions(const double* q, std::size_t n, bool scalar_first, double* o
   }
 }
 
-void to_matrices(const double* q, std::size_t n, double* out) {
+ROTCALC_KERNEL void to_matrices(const double* q, std::size_t n, double* out) {
   for (std::size_t i = 0; i < n; ++i)
     Eigen::Map<RowMajor3>(out + 9 * i) = matrix_from_quaternion(load(q + 4 * i));
 }
 
-void to_angle_axis(const double* q, std::size_t n, double scale, double* out) {
+ROTCALC_KERNEL void to_angle_axis(const double* q, std::size_t n, double scale, double* out) {
   for (std::size_t i = 0; i < n; ++i) {
     const AngleAxis a = angle_axis_from_quaternion(load(q + 4 * i));
     out[4 * i] = a.angle;
@@ -150,12 +156,12 @@ void to_angle_axis(const double* q, std::size_t n, double scale, double* out) {
   to_units(out, n, 4, 1, scale);
 }
 
-void to_rotation_vectors(const double* q, std::size_t n, double scale, double* out) {
+ROTCALC_KERNEL void to_rotation_vectors(const double* q, std::size_t n, double scale, double* out) {
   for (std::size_t i = 0; i < n; ++i) store3(rotation_vector_from_quaternion(load(q + 4 * i)), out + 3 * i);
   to_units(out, n, 3, 3, scale);
 }
 
-void to_euler(const EulerSequence& seq, const double* q, std::size_t n, double scale, double* out,
+ROTCALC_KERNEL void to_euler(const EulerSequence& seq, const double* q, std::size_t n, double scale, double* out,
               double* gimbal_lock) {
   for (std::size_t i = 0; i < n; ++i) {
     const EulerAngles e = detail::euler_angles(seq, load(q + 4 * i));  // inline
@@ -222,7 +228,7 @@ void angle_between(const double* a, std::size_t a_stride, const double* b, std::
 
 // ---- MRP and Gibbs vectors, and the operations ------------------------------
 
-BatchResult from_mrp(const double* in, std::size_t n, double* q) {
+ROTCALC_KERNEL BatchResult from_mrp(const double* in, std::size_t n, double* q) {
   for (std::size_t i = 0; i < n; ++i) {
     Quaternion r;
     const Status s = quaternion_from_mrp(load3(in + 3 * i), r);
@@ -232,11 +238,11 @@ BatchResult from_mrp(const double* in, std::size_t n, double* q) {
   return {};
 }
 
-void to_mrp(const double* q, std::size_t n, double* out) {
+ROTCALC_KERNEL void to_mrp(const double* q, std::size_t n, double* out) {
   for (std::size_t i = 0; i < n; ++i) store3(mrp_from_quaternion(load(q + 4 * i)), out + 3 * i);
 }
 
-BatchResult from_rodrigues(const double* in, std::size_t n, double* q) {
+ROTCALC_KERNEL BatchResult from_rodrigues(const double* in, std::size_t n, double* q) {
   for (std::size_t i = 0; i < n; ++i) {
     Quaternion r;
     const Status s = quaternion_from_rodrigues(load3(in + 3 * i), r);
@@ -246,7 +252,7 @@ BatchResult from_rodrigues(const double* in, std::size_t n, double* q) {
   return {};
 }
 
-BatchResult to_rodrigues(const double* q, std::size_t n, double* out) {
+ROTCALC_KERNEL BatchResult to_rodrigues(const double* q, std::size_t n, double* out) {
   for (std::size_t i = 0; i < n; ++i) {
     Vector3 g;
     const Status s = rodrigues_from_quaternion(load(q + 4 * i), g);
@@ -462,6 +468,115 @@ BatchResult jacobians(JacobianKind kind, const double* e, std::size_t n, double*
     const Status s = jacobian(kind, load3(e + 3 * i), J);
     if (s != Status::ok) return fail(s, i);
     Eigen::Map<RowMajor3>(out + 9 * i) = J;
+  }
+  return {};
+}
+
+std::size_t width(Kind kind) {
+  switch (kind) {
+    case Kind::quaternion:
+    case Kind::angle_axis:
+      return 4;
+    case Kind::matrix:
+      return 9;
+    default:
+      return 3;
+  }
+}
+
+namespace {
+BatchResult from_any(const Representation& from, const double* in, std::size_t n,
+                     const ConvertOptions& o, double* q) {
+  switch (from.kind) {
+    case Kind::quaternion:
+      return from_quaternions(in, n, o.scalar_first, q);
+    case Kind::matrix:
+      return from_matrices(in, n, o.tolerance, o.orthonormalize, q, nullptr);
+    case Kind::angle_axis:
+      return from_angle_axis(in, n, o.scale, q);
+    case Kind::rotation_vector:
+      return from_rotation_vectors(in, n, o.scale, q);
+    case Kind::mrp:
+      return from_mrp(in, n, q);
+    case Kind::rodrigues:
+      return from_rodrigues(in, n, q);
+    case Kind::euler:
+      return from_euler(from.seq, in, n, o.scale, q);
+  }
+  return fail(Status::bad_argument, 0);
+}
+
+BatchResult to_any(const Representation& to, const double* q, std::size_t n,
+                   const ConvertOptions& o, double* out) {
+  switch (to.kind) {
+    case Kind::quaternion:
+      to_quaternions(q, n, o.scalar_first, out);
+      return {};
+    case Kind::matrix:
+      to_matrices(q, n, out);
+      return {};
+    case Kind::angle_axis:
+      to_angle_axis(q, n, o.scale, out);
+      return {};
+    case Kind::rotation_vector:
+      to_rotation_vectors(q, n, o.scale, out);
+      return {};
+    case Kind::mrp:
+      to_mrp(q, n, out);
+      return {};
+    case Kind::rodrigues:
+      return to_rodrigues(q, n, out);
+    case Kind::euler:
+      to_euler(to.seq, q, n, o.scale, out, nullptr);
+      return {};
+  }
+  return fail(Status::bad_argument, 0);
+}
+
+// Quaternion -> matrix without normalising q first: the block's quaternions
+// are copied as given (in w, x, y, z order) for to_matrices, whose
+// matrix_from_quaternion divides each entry by |q|^2 and so gives
+// R(q / |q|) from the input's own digits, not from their rounded quotients
+// by |q|. A q whose squares would over- or underflow is scaled by a power of
+// two first (exact; R is homogeneous of degree 0, so the bits are those of
+// q itself). Non-finite and zero q fail as in from_quaternions.
+BatchResult raw_quaternions(const double* in, std::size_t n, bool scalar_first, double* q) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* p = in + 4 * i;
+    Quaternion r = scalar_first ? Quaternion{p[0], p[1], p[2], p[3]} : Quaternion{p[3], p[0], p[1], p[2]};
+    const double s = r.w * r.w + r.x * r.x + r.y * r.y + r.z * r.z;
+    if (!(s >= squares_min && s <= squares_max)) {
+      if (!std::isfinite(r.w) || !std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.z))
+        return fail(Status::non_finite, i, stable_norm(r.w, r.x, r.y, r.z));
+      const double m = std::max({std::abs(r.w), std::abs(r.x), std::abs(r.y), std::abs(r.z)});
+      if (m == 0.0) return fail(Status::zero_norm, i, 0.0);
+      const double k = detail::safe_scale(m);
+      r = {r.w * k, r.x * k, r.y * k, r.z * k};
+    }
+    store(r, q + 4 * i);
+  }
+  return {};
+}
+}  // namespace
+
+BatchResult convert(const Representation& from, const double* in, std::size_t n,
+                    const Representation& to, const ConvertOptions& options, double* out) {
+  const std::size_t wi = width(from.kind), wo = width(to.kind);
+  const bool raw = from.kind == Kind::quaternion && to.kind == Kind::matrix;
+  alignas(16) double q[4 * convert_block];
+  for (std::size_t start = 0; start < n; start += convert_block) {
+    const std::size_t count = n - start < convert_block ? n - start : convert_block;
+    BatchResult r = raw ? raw_quaternions(in + wi * start, count, options.scalar_first, q)
+                        : from_any(from, in + wi * start, count, options, q);
+    // The elements before a bad one are converted and written, as by the
+    // kernels themselves.
+    const std::size_t good = r.status == Status::ok ? count : r.index;
+    BatchResult t = to_any(to, q, good, options, out + wo * start);
+    if (t.status != Status::ok) r = t;  // a Gibbs vector's half turn comes first
+    if (r.status != Status::ok) {
+      r.index += start;
+      return r;
+    }
   }
   return {};
 }

@@ -154,4 +154,37 @@ BatchResult jacobians(JacobianKind kind, const double* e, std::size_t n, double*
 BatchResult apply_checked(const double* q, std::size_t q_stride, const double* v,
                           std::size_t v_stride, std::size_t n, double* out);
 
+// ---- One-pass conversion between representations ---------------------------
+// The representations a batch converts between, with their layouts above
+// (mrp and rodrigues: 3 doubles each).
+enum class Kind : int { quaternion = 0, matrix, angle_axis, rotation_vector, mrp, rodrigues, euler };
+constexpr std::size_t convert_block = 64;  // quaternions held between the two halves (2 KiB)
+std::size_t width(Kind kind);
+
+struct Representation {
+  Kind kind = Kind::quaternion;
+  EulerSequence seq;  // for Kind::euler
+};
+// The options of the single-value constructors and exports: quaternion order
+// (both sides), angle unit (both sides), and the matrix input's tolerance
+// and orthonormalize.
+struct ConvertOptions {
+  bool scalar_first = true;
+  double scale = 1.0;
+  double tolerance = 1e-6;
+  bool orthonormalize = false;
+};
+
+// n elements of `from` at in -> n of `to` at out in one pass: each block of
+// convert_block elements goes through the from_* kernel into a quaternion
+// buffer on the stack and straight on through the to_* kernel, so the result
+// of element i is what the two kernels give it one after the other. One
+// exception: quaternion -> matrix skips the normalisation, since
+// matrix_from_quaternion is homogeneous (it divides each entry by |q|^2);
+// the input is validated all the same (finite, non-zero). Errors as the
+// kernels' (index into the whole batch): elements before it are written,
+// the bad one and those after are untouched.
+BatchResult convert(const Representation& from, const double* in, std::size_t n,
+                    const Representation& to, const ConvertOptions& options, double* out);
+
 }  // namespace rotcalc

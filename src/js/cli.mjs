@@ -601,9 +601,12 @@ async function convertStream(lib, input, fields, flags, io) {
       }
       rotations = RotationArray ? RotationArray.fromRotations(list) : list;
     }
+    const read = rotations;
     rotations = flags.reframe(rotations);
     converted += rotations.length;
     await write(out.lines(rotations)); // the lines before a bad one are printed before it stops
+    // A RotationArray lives in WASM memory: give it back now, not when collected.
+    for (const made of new Set([read, rotations])) if (RotationArray && made instanceof RotationArray) made.free();
     if (stop) throw stop;
     if (progress.on && lineNumber > PROGRESS_AFTER) {
       io.stderr.write(`\rrotcalc: ${lineNumber} lines read, ${converted} converted`);

@@ -7,6 +7,10 @@ export type Vector3 = [number, number, number];
 /** Rows: m[row][col]; R v rotates column vectors v. */
 export type Matrix3 = [Vector3, Vector3, Vector3];
 export type NumberList = ArrayLike<number>;
+/** A flat input of a batch call: numbers, or a HeapArray read in place. */
+export type BatchInput = NumberList | HeapArray;
+/** An out of a batch call: written in place when a HeapArray. */
+export type BatchOut = Float64Array | HeapArray;
 /** A 3x3 nested array of rows, or 9 numbers in row-major order. */
 export type MatrixInput = ArrayLike<ArrayLike<number>> | NumberList;
 
@@ -176,7 +180,7 @@ export declare class Rotation {
   static fromAngleAxis(angle: number, axis: NumberList, options?: DegreesOption): Rotation;
   /** The Euler vector theta * v. */
   static fromRotationVector(e: NumberList, options?: DegreesOption): Rotation;
-  static fromEuler(seq: EulerSequence, angles: NumberList, options?: DegreesOption): Rotation;
+  static fromEuler(seq: EulerSequence, angles: BatchInput, options?: DegreesOption): Rotation;
   /** Modified Rodrigues parameters p = axis * tan(angle/4); any finite p (|p| > 1 is the shadow of the same rotation). */
   static fromMRP(p: NumberList): Rotation;
   /** Rodrigues (Gibbs) vector g = axis * tan(angle/2); any finite g. */
@@ -261,37 +265,41 @@ export declare class Rotation {
 export declare class RotationArray {
   private constructor();
   /** q: 4 numbers per rotation; each normalised; zero or non-finite -> RangeError. */
-  static fromQuaternions(q: NumberList, options?: QuaternionOrderOption): RotationArray;
+  static fromQuaternions(q: BatchInput, options?: QuaternionOrderOption): RotationArray;
   /** m: 9 numbers per rotation, row-major; accepted and rejected as Rotation.fromMatrix. */
-  static fromMatrices(m: NumberList, options?: MatrixOptions): RotationArray;
+  static fromMatrices(m: BatchInput, options?: MatrixOptions): RotationArray;
   /** e: 3 numbers per rotation, the Euler vector theta * v. */
-  static fromRotationVectors(e: NumberList, options?: DegreesOption): RotationArray;
+  static fromRotationVectors(e: BatchInput, options?: DegreesOption): RotationArray;
   /** angles: 3 numbers per rotation in the order of seq. */
   static fromEuler(seq: EulerSequence, angles: NumberList, options?: DegreesOption): RotationArray;
   static fromRotations(rotations: readonly Rotation[]): RotationArray;
 
   readonly length: number;
+  /** Whether free() was called. */
+  readonly freed: boolean;
+  /** Give the WASM memory of the quaternions back now; any later use is a TypeError. */
+  free(): void;
   /** Rotation i; negative i counts from the end; outside the array -> RangeError. */
   at(i: number): Rotation;
 
   /** 4 per rotation, canonical; [w, x, y, z] unless { scalarFirst: false }. */
-  toQuaternions(out?: Float64Array): Float64Array;
-  toQuaternions(options?: QuaternionOrderOption, out?: Float64Array): Float64Array;
+  toQuaternions<O extends BatchOut = Float64Array>(out?: O): O;
+  toQuaternions<O extends BatchOut = Float64Array>(options?: QuaternionOrderOption, out?: O): O;
   /** 9 per rotation, row-major. */
-  toMatrices(out?: Float64Array): Float64Array;
+  toMatrices<O extends BatchOut = Float64Array>(out?: O): O;
   /** 3 per rotation, norm in [0, pi] (or degrees). */
-  toRotationVectors(out?: Float64Array): Float64Array;
-  toRotationVectors(options?: DegreesOption, out?: Float64Array): Float64Array;
+  toRotationVectors<O extends BatchOut = Float64Array>(out?: O): O;
+  toRotationVectors<O extends BatchOut = Float64Array>(options?: DegreesOption, out?: O): O;
   /** 3 angles per rotation in the order of seq, ranges as Rotation.toEuler (no gimbal-lock flags). */
-  toEuler(seq: EulerSequence, out?: Float64Array): Float64Array;
-  toEuler(seq: EulerSequence, options?: DegreesOption, out?: Float64Array): Float64Array;
+  toEuler<O extends BatchOut = Float64Array>(seq: EulerSequence, out?: O): O;
+  toEuler<O extends BatchOut = Float64Array>(seq: EulerSequence, options?: DegreesOption, out?: O): O;
 
   /**
    * Rotated vectors, 3 numbers each: 3N numbers, rotation i applied to vector i;
    * 3 numbers (one vector), every rotation applied to it; on an array of
    * length 1, its rotation applied to every vector. out may be vectors itself.
    */
-  apply(vectors: NumberList, out?: Float64Array): Float64Array;
+  apply<O extends BatchOut = Float64Array>(vectors: BatchInput, out?: O): O;
   /** R_this[i] R_other[i] (other applied first); a Rotation or a length-1 array is used for every element. */
   multiply(other: RotationArray | Rotation): RotationArray;
   inverse(): RotationArray;
@@ -299,11 +307,11 @@ export declare class RotationArray {
    * From this (t = 0) to other (t = 1) along the shorter arc. this, other and
    * t each have the common length or 1 (used for every element); any finite t.
    */
-  slerp(other: RotationArray | Rotation, t: number | NumberList): RotationArray;
+  slerp(other: RotationArray | Rotation, t: number | BatchInput): RotationArray;
   /** Rotation angles in [0, pi] (radians): toAngleAxis().angle of each. */
-  magnitudes(out?: Float64Array): Float64Array;
+  magnitudes<O extends BatchOut = Float64Array>(out?: O): O;
   /** The chordal L2 mean (top eigenvector of sum w_i q_i q_i^T); weights >= 0, one per rotation, not all 0. */
-  mean(weights?: NumberList): Rotation;
+  mean(weights?: BatchInput): Rotation;
   /** Each orientation in other coordinate conventions (as Rotation.changeBasis), in one core pass. */
   changeBasis(from: Convention, to: Convention): RotationArray;
   changeBasis(change: ConventionChange): RotationArray;
@@ -393,9 +401,47 @@ export interface Frames {
 }
 export declare const frames: Frames;
 
+/**
+ * `length` doubles in WASM memory (memory.alloc). `array` is a live view:
+ * read it again after calls that may grow memory. Batch calls read and
+ * write a HeapArray in place.
+ */
+export declare class HeapArray {
+  private constructor();
+  readonly length: number;
+  readonly freed: boolean;
+  readonly array: Float64Array;
+  /** Give the memory back now; a second free is a TypeError. */
+  free(): void;
+  toString(): string;
+}
+
+export interface Memory {
+  /** length doubles (0 to 2^28), not zeroed. */
+  alloc(length: number): HeapArray;
+  /** The size of WASM memory in bytes. */
+  readonly byteLength: number;
+}
+export declare const memory: Memory;
+
+/** The kinds of convert(); Euler angles as 'euler:' and a sequence such as 'euler:ZYX'. */
+export type RepresentationKind = 'quaternion' | 'matrix' | 'angleAxis' | 'rotationVector' | 'mrp' | 'rodrigues' | `euler:${string}`;
+export interface ConvertOptions {
+  degrees?: boolean;
+  scalarFirst?: boolean;
+  tolerance?: number;
+  orthonormalize?: boolean;
+}
+/** Many rotations from one representation to another in one core pass. */
+export declare function convert(from: RepresentationKind, input: BatchInput, to: RepresentationKind, options?: ConvertOptions): Float64Array;
+export declare function convert<O extends BatchOut>(from: RepresentationKind, input: BatchInput, to: RepresentationKind, out: O, options?: ConvertOptions): O;
+
 export interface Rotcalc {
   Rotation: typeof Rotation;
   RotationArray: typeof RotationArray;
+  HeapArray: typeof HeapArray;
+  memory: Memory;
+  convert: typeof convert;
   so3: SO3;
   frames: Frames;
   version: string;

@@ -6,7 +6,7 @@
 // src/bindings, and read back as plain numbers. No formula lives in JS.
 import createRotcalcModule from '../../dist/rotcalc_wasm.mjs';
 import { check, describe, parseSequence, readOptions } from './validate.mjs';
-import { RotationArray, connect } from './rotation_array.mjs';
+import { HeapArray, RotationArray, connect, convert, memory } from './rotation_array.mjs';
 import { conventionPairs, isPreset, presetList } from './frames.mjs';
 
 export const version = '0.1.0';
@@ -40,7 +40,7 @@ const BINDINGS = [
   'from_quaternions', 'from_matrices', 'from_angle_axis', 'from_rotation_vectors', 'from_euler',
   'to_quaternions', 'to_matrices', 'to_angle_axis', 'to_angle_axis_pairs', 'to_rotation_vectors', 'to_euler',
   'check_matrices', 'multiply', 'inverse', 'apply', 'angle_between', 'magnitudes', 'apply_checked',
-  'slerp', 'mean_accumulate', 'mean_finish',
+  'slerp', 'mean_accumulate', 'mean_finish', 'convert',
 ];
 
 /**
@@ -82,14 +82,14 @@ let loading = null;
 
 /**
  * Load the WASM module once; later calls return the same promise.
- * @returns {Promise<{ Rotation: typeof Rotation, RotationArray: typeof RotationArray, so3: typeof so3, frames: typeof frames, version: string }>}
+ * @returns {Promise<{ Rotation: typeof Rotation, RotationArray: typeof RotationArray, HeapArray: typeof HeapArray, memory: typeof memory, convert: typeof convert, so3: typeof so3, frames: typeof frames, version: string }>}
  */
 export function init() {
   if (!loading) {
     loading = createRotcalcModule().then(
       (module) => {
         core = new Core(module);
-        return Object.freeze({ Rotation, RotationArray, so3, frames, version });
+        return Object.freeze({ Rotation, RotationArray, HeapArray, memory, convert, so3, frames, version });
       },
       (error) => {
         loading = null; // let a later call try again
@@ -1066,4 +1066,4 @@ export const frames = Object.freeze({
   },
 });
 
-export { RotationArray };
+export { HeapArray, RotationArray, convert, memory };

@@ -1,13 +1,14 @@
 // RotationArray: many rotations at once, over flat typed arrays.
 //
 // The fast path next to the single-value Rotation. It holds N canonical unit
-// quaternions [w, x, y, z] in one Float64Array (plain JS memory: nothing to
-// free) and runs the same flat core kernels as Rotation (src/core/batch.hpp),
-// on chunks copied through the core's
-// static scratch buffer: one call per chunk, so a call's cost is the copies
-// plus the kernel, and converting any number of rotations never grows the
-// WASM heap. Nothing is computed here; this file moves numbers and words
-// errors.
+// quaternions [w, x, y, z] in WASM memory (a HeapArray, below: freed with the
+// array, or at once by free()) and runs the same flat core kernels as
+// Rotation (src/core/batch.hpp) on them in place. Inputs and outputs that are
+// HeapArrays (or views on WASM memory) are read and written in place too;
+// plain typed arrays go in chunks through the core's static scratch buffer:
+// one call per chunk, so a call's cost is the copies plus the kernel, and
+// converting plain arrays of any length with convert() never grows the WASM
+// heap. Nothing is computed here; this file moves numbers and words errors.
 //
 // Errors: wrong type or shape (including lengths that do not fit together)
 // is a TypeError; a bad element a RangeError naming its index and values.
@@ -54,10 +55,123 @@ function core(where) {
   return c;
 }
 
+// ---------------------------------------------------------------- HeapArray
+
+// WASM memory grows to 2 GiB at most (Emscripten's default): 2^28 doubles.
+const MAX_DOUBLES = 2 ** 28;
+
+// Frees forgotten HeapArrays (and so RotationArrays); held value: the address.
+const registry = new FinalizationRegistry((address) => {
+  const c = internal && internal.core();
+  if (c) c.module.heap_free(address);
+});
+
+const heapToken = Symbol('rotcalc.HeapArray');
+let heapParts; // (h) => { address, length } or null: set in HeapArray's static block
+
+/**
+ * `length` doubles in WASM memory (memory.alloc). `array` is a live view,
+ * re-derived after memory growth (which detaches old views). Batch calls
+ * read and write a HeapArray in place. A forgotten one is freed when collected.
+ */
+export class HeapArray {
+  #address;
+  #length;
+  #view = null;
+  #freed = false;
+
+  static {
+    heapParts = (h) => (h !== null && typeof h === 'object' && #address in h ? h : null);
+  }
+
+  /** @private Use memory.alloc(length). */
+  constructor(key, address, length) {
+    if (key !== heapToken) throw new TypeError('new HeapArray(): use memory.alloc(length) from init()');
+    this.#address = address;
+    this.#length = length;
+    registry.register(this, address, this);
+    Object.preventExtensions(this);
+  }
+
+  /** @package The address and length, or a TypeError for a freed one. */
+  static locate(where, name, h) {
+    if (h.#freed) throw new TypeError(`${where}: ${name} is a HeapArray that was freed; alloc a new one`);
+    return { address: h.#address, length: h.#length };
+  }
+
+  /** The number of doubles. */
+  get length() {
+    return this.#length;
+  }
+
+  /** Whether free() was called. */
+  get freed() {
+    return this.#freed;
+  }
+
+  /** A Float64Array on the doubles, valid until memory next grows (read it again then). */
+  get array() {
+    if (this.#freed) throw new TypeError('HeapArray.array: this HeapArray was freed; alloc a new one');
+    const buffer = core('HeapArray.array').heap.buffer;
+    if (this.#view === null || this.#view.buffer !== buffer) {
+      this.#view = new Float64Array(buffer, this.#address, this.#length);
+    }
+    return this.#view;
+  }
+
+  /** Give the memory back now. Freeing twice is a TypeError. */
+  free() {
+    if (!heapParts(this)) throw foreign('HeapArray.free', 'this', this);
+    if (this.#freed) throw new TypeError('HeapArray.free: this HeapArray was already freed');
+    this.#freed = true;
+    this.#view = null;
+    registry.unregister(this);
+    core('HeapArray.free').module.heap_free(this.#address);
+  }
+
+  toString() {
+    return `HeapArray(length=${this.#length}${this.#freed ? ', freed' : ''})`;
+  }
+}
+
+function foreign(where, name, value) {
+  return new TypeError(`${where}: ${name} is not a HeapArray of this rotcalc module (make one with memory.alloc from its init()), got ${describe(value)}`);
+}
+
+/** A new HeapArray of `length` doubles (not zeroed), or a RangeError when memory is exhausted. */
+function allocate(where, length) {
+  const c = core(where);
+  const address = c.module.heap_alloc(length);
+  if (address === 0) {
+    throw new RangeError(`${where}: cannot allocate ${length} doubles (${(length * 8 / 2 ** 20).toFixed(1)} MiB): WASM memory is full (2 GiB at most); free() what you no longer need`);
+  }
+  return new HeapArray(heapToken, address, length);
+}
+
+/** The `memory` of init(): HeapArrays in WASM memory. */
+export const memory = Object.freeze({
+  /** A HeapArray of `length` doubles (its contents are not zeroed). */
+  alloc(length) {
+    const where = 'memory.alloc';
+    if (!Number.isInteger(length) || length < 0 || length > MAX_DOUBLES) {
+      throw new RangeError(`${where}: length must be a whole number of doubles from 0 to 2^28, got ${describe(length)}`);
+    }
+    return allocate(where, length);
+  },
+  /** The size of WASM memory in bytes (it grows, never shrinks). */
+  get byteLength() {
+    return core('memory.byteLength').heap.buffer.byteLength;
+  },
+});
+
+// ---------------------------------------------------------------- moving numbers
+
 /**
  * Run `call` over n elements, chunk by chunk through the scratch buffer.
- * operands: { data, width, output?, broadcast? }; a broadcast operand is one
- * element (width doubles) used for all n and passed with stride 0.
+ * operands: { data, width, output?, broadcast? } (copied) or
+ * { address, width, broadcast? } (in WASM memory: used in place); a
+ * broadcast operand is one element (width doubles) used for all n and
+ * passed with stride 0.
  * call(addresses, count) returns a status (ok = 0) or nothing.
  * Returns null, or { status, index } for the first bad element.
  */
@@ -69,28 +183,35 @@ function run(c, n, operands, call) {
   const offsets = new Array(operands.length);
   for (let k = 0; k < operands.length; ++k) {
     const op = operands[k];
+    if (op.address !== undefined) continue;
     if (op.broadcast) {
       offsets[k] = used;
-      c.heap.set(op.data, base + used);
+      c.heap.set(op.data.subarray(0, op.width), base + used);
       addresses[k] = c.scratch + used * 8;
       used += op.width;
     } else {
       perElement += op.width;
     }
   }
-  const chunk = Math.max(1, Math.floor(Math.min(CHUNK_DOUBLES, c.capacity - used) / perElement));
+  const chunk = perElement === 0 ? Math.max(1, n)
+    : Math.max(1, Math.floor(Math.min(CHUNK_DOUBLES, c.capacity - used) / perElement));
   let at = used;
   for (let k = 0; k < operands.length; ++k) {
-    if (operands[k].broadcast) continue;
+    const op = operands[k];
+    if (op.broadcast || op.address !== undefined) continue;
     offsets[k] = at;
     addresses[k] = c.scratch + at * 8;
-    at += chunk * operands[k].width;
+    at += chunk * op.width;
   }
   for (let start = 0; start < n; start += chunk) {
     const count = Math.min(chunk, n - start);
     const heap = c.heap; // re-read: a grown memory replaces the view
     for (let k = 0; k < operands.length; ++k) {
       const op = operands[k];
+      if (op.address !== undefined) {
+        addresses[k] = op.address + (op.broadcast ? 0 : start * op.width * 8);
+        continue;
+      }
       if (op.broadcast || op.output) continue;
       const w = op.width;
       heap.set(op.data.subarray(start * w, (start + count) * w), base + offsets[k]);
@@ -99,13 +220,49 @@ function run(c, n, operands, call) {
     if (status) return { status, index: start + c.errorIndex() };
     for (let k = 0; k < operands.length; ++k) {
       const op = operands[k];
-      if (!op.output) continue;
+      if (!op.output || op.address !== undefined) continue;
       const w = op.width;
       const from = base + offsets[k];
       op.data.set(c.heap.subarray(from, from + count * w), start * w);
     }
   }
   return null;
+}
+
+/**
+ * An input: { address, length, view() } for a HeapArray or a view on WASM
+ * memory (in place), else { data, length, view() } (converted by flat).
+ */
+function source(where, name, value, width, what) {
+  const place = heapPlace(where, name, value);
+  if (place) {
+    if (place.length % width !== 0) {
+      throw new TypeError(`${where}: ${name} must hold ${width} numbers per ${what}; its length ${place.length} is not a multiple of ${width}`);
+    }
+    return place;
+  }
+  const data = flat(where, name, value, width, what);
+  return { data, length: data.length, view: () => data };
+}
+
+/** { address, length, view } when value lives in WASM memory, else null. */
+function heapPlace(where, name, value) {
+  if (value instanceof Float64Array) {
+    const c = internal && internal.core();
+    if (c && value.buffer === c.heap.buffer) {
+      const address = value.byteOffset, length = value.length;
+      return { address, length, view: () => new Float64Array(c.heap.buffer, address, length) };
+    }
+    return null;
+  }
+  if (value === null || typeof value !== 'object' || ArrayBuffer.isView(value) || Array.isArray(value)) return null;
+  const h = heapParts(value);
+  if (!h) {
+    if ('array' in value && typeof value.free === 'function') throw foreign(where, name, value);
+    return null;
+  }
+  const { address, length } = HeapArray.locate(where, name, h);
+  return { address, length, view: () => h.array };
 }
 
 /**
@@ -135,7 +292,7 @@ function flat(where, name, value, width, what) {
       data[i] = x;
     }
   } else {
-    throw new TypeError(`${where}: ${name} must be a Float64Array (or an array of numbers) of ${per}, got ${describe(value)}`);
+    throw new TypeError(`${where}: ${name} must be a Float64Array, a HeapArray (or an array of numbers) of ${per}, got ${describe(value)}`);
   }
   if (data.length % width !== 0) {
     throw new TypeError(`${where}: ${name} must hold ${width} numbers per ${what}; its length ${data.length} is not a multiple of ${width}`);
@@ -148,18 +305,33 @@ function notNumber(where, name, i, x, per) {
     (Array.isArray(x) ? ` (${name} is flat: ${per}, one after another)` : ''));
 }
 
-/** `out` when given (a Float64Array of exactly `length`), else a new one. */
+/** Where results go: { result (returned), data | address }; `out` or a new Float64Array. */
 function output(where, out, length, what) {
-  if (out === undefined) return new Float64Array(length);
-  if (!(out instanceof Float64Array) || out.length !== length) {
-    throw new TypeError(`${where}: out must be a Float64Array of length ${length} (${what}), got ${out instanceof Float64Array ? `length ${out.length}` : describe(out)}`);
+  if (out === undefined) {
+    const data = new Float64Array(length);
+    return { result: data, data, length };
   }
-  return out;
+  const place = heapPlace(where, 'out', out);
+  const size = place ? place.length : out instanceof Float64Array ? out.length : -1;
+  if (size !== length) {
+    throw new TypeError(`${where}: out must be a Float64Array or a HeapArray of length ${length} (${what}), got ${size >= 0 ? `length ${size}` : describe(out)}`);
+  }
+  if (place) return { result: out, address: place.address, length };
+  return { result: out, data: out, length };
 }
 
-/** (options?, out?) or (out): a typed array where the options go is `out`. */
+/** In place, an output may be its input only exactly (same start, same width). */
+function noOverlap(where, input, inputWidth, target, outputWidth) {
+  if (input.address === undefined || target.address === undefined) return;
+  const a0 = input.address, a1 = a0 + input.length * 8;
+  const b0 = target.address, b1 = b0 + target.length * 8;
+  if (a1 <= b0 || b1 <= a0 || (a0 === b0 && a1 === b1 && inputWidth === outputWidth)) return;
+  throw new TypeError(`${where}: out overlaps the input in WASM memory; in place, out may only be the input itself (same numbers per element)`);
+}
+
+/** (options?, out?) or (out): a typed array or HeapArray where the options go is `out`. */
 function optionsAndOut(where, options, out, defaults) {
-  if (ArrayBuffer.isView(options)) {
+  if (ArrayBuffer.isView(options) || heapParts(options)) {
     if (out !== undefined) throw new TypeError(`${where}: pass (out), (options) or (options, out); got two arrays`);
     return [defaults, options];
   }
@@ -199,58 +371,86 @@ function commonLength(where, lengths, names) {
   return n;
 }
 
-/** An operand with n elements (stride: width) or one broadcast to all (stride 0). */
-function operand(data, width, length) {
-  return { data, width, broadcast: length === 1 };
+/** An operand (a source() or an output) with n elements (stride: width) or one broadcast to all (stride 0). */
+function operand(place, width, length) {
+  return place.address !== undefined
+    ? { address: place.address, width, broadcast: length === 1 }
+    : { data: place.data, width, broadcast: length === 1 };
 }
 
 /**
  * Many rotations, immutable, held as N canonical unit quaternions
  * [w, x, y, z] (w > 0, or w == 0 and the first non-zero of x, y, z
- * positive). Nothing to free. Element i agrees exactly with the single-value
- * Rotation built from the same input: both run the same core kernels.
+ * positive) in WASM memory: free() gives it back at once, else it is freed
+ * when the array is collected. Element i agrees exactly with the
+ * single-value Rotation built from the same input: both run the same core
+ * kernels. What it holds was validated once, when it was made.
  */
 export class RotationArray {
-  #q;
+  #h; // HeapArray of 4 N doubles
+  #n;
 
   /** @private Use the static constructors. */
-  constructor(key, q) {
+  constructor(key, h) {
     if (key !== token) {
       throw new TypeError('new RotationArray(): use RotationArray.fromQuaternions() or another from*() constructor');
     }
-    this.#q = q;
+    this.#h = h;
+    this.#n = h.length / 4;
     // Frozen (no own properties, so this is all freezing does): one per
     // array, unlike Rotation, where it cost a third of a single conversion.
     Object.preventExtensions(this);
   }
 
-  /** A Rotation or RotationArray operand as { data, length }. */
+  /** The address of the quaternions, or a TypeError once freed. */
+  #address(where) {
+    if (this.#h.freed) throw new TypeError(`${where}: this RotationArray was freed`);
+    return HeapArray.locate(where, 'this', this.#h).address;
+  }
+
+  /** A Rotation or RotationArray operand as { place, length }. */
   static #rotations(where, name, value) {
-    if (value instanceof RotationArray) return { data: value.#q, length: value.length };
+    if (value instanceof RotationArray) {
+      if (value.#h.freed) throw new TypeError(`${where}: ${name} is a RotationArray that was freed`);
+      return { place: { address: value.#address(where) }, length: value.#n };
+    }
     if (value instanceof internal.Rotation) {
       const data = new Float64Array(4);
       internal.quaternionOf(value, data, 0);
-      return { data, length: 1 };
+      return { place: { data }, length: 1 };
     }
     throw new TypeError(`${where}: ${name} must be a RotationArray or a Rotation, got ${describe(value)}`);
   }
 
+  /** A new array of n rotations written by run(): the quaternions as an in-place output. */
+  static #make(where, n, fill) {
+    const h = allocate(where, 4 * n);
+    let done = false;
+    try {
+      fill(HeapArray.locate(where, 'the result', h).address);
+      done = true;
+    } finally {
+      if (!done) h.free();
+    }
+    return new RotationArray(token, h);
+  }
+
   /** Build from a core kernel writing canonical quaternions: in -> q. */
-  static #build(where, name, what, data, width, call, detail = () => []) {
+  static #build(where, name, what, value, width, call, detail = () => []) {
     const c = core(where);
-    const n = data.length / width;
-    const q = new Float64Array(4 * n);
-    const bad = run(c, n, [{ data, width }, { data: q, width: 4, output: true }], (a, count) => call(c, a[0], count, a[1]));
-    if (bad) throw elementError(where, name, what, data, width, bad.index, bad.status, detail(c));
-    return new RotationArray(token, q);
+    const input = source(where, name, value, width, what);
+    const n = input.length / width;
+    return RotationArray.#make(where, n, (q) => {
+      const bad = run(c, n, [operand(input, width, 0), { address: q, width: 4 }], (a, count) => call(c, a[0], count, a[1]));
+      if (bad) throw elementError(where, name, what, input.view(), width, bad.index, bad.status, detail(c));
+    });
   }
 
   /** q: 4 numbers per rotation, [w, x, y, z] (or [x, y, z, w] with scalarFirst: false); each normalised. */
   static fromQuaternions(q, options) {
     const where = 'RotationArray.fromQuaternions';
     const { scalarFirst } = readOptions(where, options, { scalarFirst: true });
-    const data = flat(where, 'q', q, 4, 'quaternion');
-    return RotationArray.#build(where, 'q', 'quaternion', data, 4,
+    return RotationArray.#build(where, 'q', 'quaternion', q, 4,
       (c, i, n, o) => c.from_quaternions(i, n, scalarFirst, o));
   }
 
@@ -258,11 +458,8 @@ export class RotationArray {
   static fromMatrices(m, options) {
     const where = 'RotationArray.fromMatrices';
     const { orthonormalize, tolerance } = readOptions(where, options, { orthonormalize: false, tolerance: 1e-6 });
-    if (typeof tolerance !== 'number' || !(tolerance >= 0) || tolerance === Infinity) {
-      throw new RangeError(`${where}: options.tolerance must be a finite number >= 0, got ${tolerance}`);
-    }
-    const data = flat(where, 'm', m, 9, 'matrix');
-    return RotationArray.#build(where, 'm', 'matrix', data, 9,
+    checkTolerance(where, tolerance);
+    return RotationArray.#build(where, 'm', 'matrix', m, 9,
       (c, i, n, o) => c.from_matrices(i, n, tolerance, orthonormalize, o, 0),
       (c) => [c.errorDetail(0), c.errorDetail(1), tolerance]);
   }
@@ -271,9 +468,8 @@ export class RotationArray {
   static fromRotationVectors(e, options) {
     const where = 'RotationArray.fromRotationVectors';
     const { degrees } = readOptions(where, options, { degrees: false });
-    const data = flat(where, 'e', e, 3, 'rotation vector');
     const scale = degrees ? DEG : 1;
-    return RotationArray.#build(where, 'e', 'rotation vector', data, 3,
+    return RotationArray.#build(where, 'e', 'rotation vector', e, 3,
       (c, i, n, o) => c.from_rotation_vectors(i, n, scale, o));
   }
 
@@ -282,9 +478,8 @@ export class RotationArray {
     const where = 'RotationArray.fromEuler';
     const { degrees } = readOptions(where, options, { degrees: false });
     const { axes, intrinsic } = parseSequence(where, seq);
-    const data = flat(where, 'angles', angles, 3, 'angle triple');
     const scale = degrees ? DEG : 1;
-    return RotationArray.#build(where, 'angles', 'angle triple', data, 3,
+    return RotationArray.#build(where, 'angles', 'angle triple', angles, 3,
       (c, i, n, o) => c.from_euler(axes[0], axes[1], axes[2], intrinsic, i, n, scale, o));
   }
 
@@ -293,19 +488,32 @@ export class RotationArray {
     const where = 'RotationArray.fromRotations';
     core(where);
     if (!Array.isArray(list)) throw new TypeError(`${where}: rotations must be an array of Rotation values, got ${describe(list)}`);
-    const q = new Float64Array(4 * list.length);
-    for (let i = 0; i < list.length; ++i) {
+    const n = list.length;
+    for (let i = 0; i < n; ++i) {
       if (!(list[i] instanceof internal.Rotation)) {
         throw new TypeError(`${where}: rotations[${i}] must be a Rotation, got ${describe(list[i])}`);
       }
-      internal.quaternionOf(list[i], q, 4 * i);
     }
-    return new RotationArray(token, q);
+    const h = allocate(where, 4 * n);
+    const q = h.array;
+    for (let i = 0; i < n; ++i) internal.quaternionOf(list[i], q, 4 * i);
+    return new RotationArray(token, h);
   }
 
   /** The number of rotations. */
   get length() {
-    return this.#q.length / 4;
+    return this.#n;
+  }
+
+  /** Whether free() was called. */
+  get freed() {
+    return this.#h.freed;
+  }
+
+  /** Give the WASM memory of the quaternions back now; any later use is a TypeError. */
+  free() {
+    if (this.#h.freed) throw new TypeError('RotationArray.free: this RotationArray was already freed');
+    this.#h.free();
   }
 
   /**
@@ -314,23 +522,26 @@ export class RotationArray {
    */
   at(i) {
     const where = 'RotationArray.at';
+    this.#address(where);
     if (!Number.isInteger(i)) throw new TypeError(`${where}: index must be an integer, got ${describe(i)}`);
-    const n = this.length;
+    const n = this.#n;
     const k = i < 0 ? i + n : i;
     if (k < 0 || k >= n) {
       throw new RangeError(`${where}: index ${i} is outside ${n ? `[${-n}, ${n - 1}]` : 'the array'} (length ${n})`);
     }
-    const q = this.#q;
+    const q = this.#h.array;
     return internal.fromCanonical(q[4 * k], q[4 * k + 1], q[4 * k + 2], q[4 * k + 3]);
   }
 
   /** Run a kernel q (4 per element) -> `width` per element into out. */
   #export(where, width, out, what, call) {
     const c = core(where);
-    const n = this.length;
-    const result = output(where, out, width * n, what);
-    run(c, n, [{ data: this.#q, width: 4 }, { data: result, width, output: true }], (a, count) => call(c, a[0], count, a[1]));
-    return result;
+    const q = this.#address(where);
+    const n = this.#n;
+    const target = output(where, out, width * n, what);
+    noOverlap(where, { address: q, length: 4 * n }, 4, target, width);
+    run(c, n, [{ address: q, width: 4 }, { ...operand(target, width, 0), output: true }], (a, count) => call(c, a[0], count, a[1]));
+    return target.result;
   }
 
   /**
@@ -340,20 +551,8 @@ export class RotationArray {
   toQuaternions(options, out) {
     const where = 'RotationArray.toQuaternions';
     const [{ scalarFirst }, target] = optionsAndOut(where, options, out, { scalarFirst: true });
-    const q = this.#q;
-    const result = output(where, target, q.length, '4 per rotation');
-    if (scalarFirst) {
-      result.set(q);
-    } else {
-      // The stored numbers in another order, as Rotation.toQuaternion does.
-      for (let i = 0; i < q.length; i += 4) {
-        result[i] = q[i + 1];
-        result[i + 1] = q[i + 2];
-        result[i + 2] = q[i + 3];
-        result[i + 3] = q[i];
-      }
-    }
-    return result;
+    return this.#export(where, 4, target, '4 per rotation',
+      (c, q, n, o) => c.to_quaternions(q, n, scalarFirst, o));
   }
 
   /** 9 numbers per rotation, row-major. */
@@ -395,10 +594,8 @@ export class RotationArray {
   inverse() {
     const where = 'RotationArray.inverse';
     const c = core(where);
-    const q = new Float64Array(this.#q.length);
-    run(c, this.length, [{ data: this.#q, width: 4 }, { data: q, width: 4, output: true }],
-      (a, n) => c.inverse(a[0], n, a[1]));
-    return new RotationArray(token, q);
+    const q = this.#address(where);
+    return RotationArray.#make(where, this.#n, (o) => c.inverse(q, this.#n, o));
   }
 
   /**
@@ -411,13 +608,14 @@ export class RotationArray {
     const where = 'RotationArray.changeBasis';
     const c = core(where);
     const { P, Q } = internal.frameChange(where, from, to, arguments.length);
-    const q = new Float64Array(this.#q.length);
-    const bad = run(c, this.length, [
-      { data: this.#q, width: 4 }, { data: P, width: 9, broadcast: true }, { data: Q, width: 9, broadcast: true },
-      { data: q, width: 4, output: true },
-    ], (a, n) => c.module.change_basis(a[0], n, a[1], a[2], internal.basisTolerance, a[3]));
-    if (bad) throw internal.coreError(where, 'the change', bad.status, [from, to]);
-    return new RotationArray(token, q);
+    const q = this.#address(where);
+    return RotationArray.#make(where, this.#n, (o) => {
+      const bad = run(c, this.#n, [
+        { address: q, width: 4 }, { data: P, width: 9, broadcast: true }, { data: Q, width: 9, broadcast: true },
+        { address: o, width: 4 },
+      ], (a, n) => c.module.change_basis(a[0], n, a[1], a[2], internal.basisTolerance, a[3]));
+      if (bad) throw internal.coreError(where, 'the change', bad.status, [from, to]);
+    });
   }
 
   /**
@@ -429,15 +627,14 @@ export class RotationArray {
   multiply(other) {
     const where = 'RotationArray.multiply';
     const c = core(where);
+    const q = this.#address(where);
     const b = RotationArray.#rotations(where, 'other', other);
-    const n = commonLength(where, [this.length, b.length], ['this', 'other']);
-    const q = new Float64Array(4 * n);
-    const A = operand(this.#q, 4, this.length);
-    const B = operand(b.data, 4, b.length);
+    const n = commonLength(where, [this.#n, b.length], ['this', 'other']);
+    const A = operand({ address: q }, 4, this.#n);
+    const B = operand(b.place, 4, b.length);
     if (n === 1) A.broadcast = B.broadcast = false;
-    run(c, n, [A, B, { data: q, width: 4, output: true }],
-      (a, count) => c.multiply(a[0], A.broadcast ? 0 : 4, a[1], B.broadcast ? 0 : 4, count, a[2]));
-    return new RotationArray(token, q);
+    return RotationArray.#make(where, n, (o) => run(c, n, [A, B, { address: o, width: 4 }],
+      (a, count) => c.multiply(a[0], A.broadcast ? 0 : 4, a[1], B.broadcast ? 0 : 4, count, a[2])));
   }
 
   /**
@@ -445,31 +642,36 @@ export class RotationArray {
    *   3N numbers for N rotations: rotation i applied to vector i;
    *   3 numbers (one vector): every rotation applied to it, 3N out;
    *   an array of length 1: its rotation applied to every vector, 3M out.
-   * out (optional) may be `vectors` itself (in place). A non-finite entry is
-   * a RangeError naming it; elements of out before it may have been written.
+   * vectors and out may be Float64Arrays or HeapArrays; out may be `vectors`
+   * itself (in place). A non-finite entry is a RangeError naming it;
+   * elements of out before it may have been written.
    */
   apply(vectors, out) {
     const where = 'RotationArray.apply';
     const c = core(where);
-    const v = flat(where, 'vectors', vectors, 3, 'vector');
+    const q = this.#address(where);
+    const v = source(where, 'vectors', vectors, 3, 'vector');
     const m = v.length / 3;
-    const n = commonLength(where, [this.length, m], ['this', 'vectors']);
-    const result = output(where, out, 3 * n, '3 per result vector');
-    const Q = operand(this.#q, 4, this.length);
+    const n = commonLength(where, [this.#n, m], ['this', 'vectors']);
+    const target = output(where, out, 3 * n, '3 per result vector');
+    noOverlap(where, v, 3, target, 3);
+    const Q = operand({ address: q }, 4, this.#n);
     const V = operand(v, 3, m);
     if (n === 1) Q.broadcast = V.broadcast = false;
     if (V.broadcast) {
-      const k = element(v, 0, 3).findIndex((x) => !Number.isFinite(x));
-      if (k >= 0) throw new RangeError(`${where}: vectors[${k}] must be a finite number, got ${v[k]} in ${describe(v)}`);
+      const v0 = v.view();
+      const k = element(v0, 0, 3).findIndex((x) => !Number.isFinite(x));
+      if (k >= 0) throw new RangeError(`${where}: vectors[${k}] must be a finite number, got ${v0[k]} in ${describe(element(v0, 0, 3))}`);
     }
-    const bad = run(c, n, [Q, V, { data: result, width: 3, output: true }],
+    const bad = run(c, n, [Q, V, { ...operand(target, 3, 0), output: true }],
       (a, count) => c.apply_checked(a[0], Q.broadcast ? 0 : 4, a[1], V.broadcast ? 0 : 3, count, a[2]));
     if (bad) {
       const k = bad.index * 3 + c.errorDetail(0);
+      const values = v.view();
       throw new RangeError(`${where}: vector ${bad.index} (vectors[${3 * bad.index}..${3 * bad.index + 2}]): ` +
-        `vectors[${k}] must be a finite number, got ${v[k]} in ${describe(element(v, bad.index, 3))}`);
+        `vectors[${k}] must be a finite number, got ${values[k]} in ${describe(element(values, bad.index, 3))}`);
     }
-    return result;
+    return target.result;
   }
 
   /**
@@ -483,32 +685,34 @@ export class RotationArray {
   slerp(other, t) {
     const where = 'RotationArray.slerp';
     const c = core(where);
+    const q = this.#address(where);
     const b = RotationArray.#rotations(where, 'other', other);
     let times;
     if (typeof t === 'number') {
       if (!Number.isFinite(t)) throw new RangeError(`${where}: t must be a finite number, got ${t}`);
-      times = Float64Array.of(t);
-    } else if (Array.isArray(t) || ArrayBuffer.isView(t)) {
-      times = flat(where, 't', t, 1, 'element');
+      const data = Float64Array.of(t);
+      times = { data, length: 1, view: () => data };
+    } else if (Array.isArray(t) || ArrayBuffer.isView(t) || heapParts(t)) {
+      times = source(where, 't', t, 1, 'element');
     } else {
-      throw new TypeError(`${where}: t must be a number, or one number per element (a Float64Array or an array), got ${describe(t)}`);
+      throw new TypeError(`${where}: t must be a number, or one number per element (a Float64Array, a HeapArray or an array), got ${describe(t)}`);
     }
-    const n = commonLength(where, [this.length, b.length, times.length], ['this', 'other', 't']);
-    const q = new Float64Array(4 * n);
-    const A = operand(this.#q, 4, this.length);
-    const B = operand(b.data, 4, b.length);
+    const n = commonLength(where, [this.#n, b.length, times.length], ['this', 'other', 't']);
+    const A = operand({ address: q }, 4, this.#n);
+    const B = operand(b.place, 4, b.length);
     const T = operand(times, 1, times.length);
     if (n === 1) A.broadcast = B.broadcast = T.broadcast = false;
-    const bad = run(c, n, [A, B, T, { data: q, width: 4, output: true }],
-      (a, count) => c.slerp(a[0], A.broadcast ? 0 : 4, a[1], B.broadcast ? 0 : 4,
-        a[2], T.broadcast ? 0 : 1, count, a[3]));
-    if (bad) {
-      const tb = times[T.broadcast ? 0 : bad.index];
-      throw new RangeError(Number.isFinite(tb)
-        ? `${where}: t = ${tb} is too large to extrapolate (element ${bad.index})`
-        : `${where}: t[${bad.index}] must be a finite number, got ${tb}`);
-    }
-    return new RotationArray(token, q);
+    return RotationArray.#make(where, n, (o) => {
+      const bad = run(c, n, [A, B, T, { address: o, width: 4 }],
+        (a, count) => c.slerp(a[0], A.broadcast ? 0 : 4, a[1], B.broadcast ? 0 : 4,
+          a[2], T.broadcast ? 0 : 1, count, a[3]));
+      if (bad) {
+        const tb = times.view()[T.broadcast ? 0 : bad.index];
+        throw new RangeError(Number.isFinite(tb)
+          ? `${where}: t = ${tb} is too large to extrapolate (element ${bad.index})`
+          : `${where}: t[${bad.index}] must be a finite number, got ${tb}`);
+      }
+    });
   }
 
   /**
@@ -521,11 +725,12 @@ export class RotationArray {
   mean(weights) {
     const where = 'RotationArray.mean';
     const c = core(where);
-    const n = this.length;
+    const q = this.#address(where);
+    const n = this.#n;
     if (n === 0) throw new RangeError(`${where}: the mean of an empty RotationArray is undefined`);
     let w = null;
     if (weights !== undefined) {
-      w = flat(where, 'weights', weights, 1, 'rotation');
+      w = source(where, 'weights', weights, 1, 'rotation');
       if (w.length !== n) {
         throw new TypeError(`${where}: weights must hold one number per rotation (${n}), got ${w.length}`);
       }
@@ -533,12 +738,12 @@ export class RotationArray {
     const base = c.scratch / 8;
     c.heap.fill(0, base + SUMS, base + MEAN);
     const sums = c.scratch + SUMS * 8;
-    const operands = [{ data: this.#q, width: 4 }];
-    if (w) operands.push({ data: w, width: 1 });
+    const operands = [{ address: q, width: 4 }];
+    if (w) operands.push(operand(w, 1, 0));
     const bad = run(c, n, operands, (a, count) => c.mean_accumulate(a[0], w ? a[1] : 0, count, sums));
     if (bad) {
       const rule = bad.status === internal.Status.non_finite ? 'must be finite' : 'must be >= 0';
-      throw new RangeError(`${where}: weights[${bad.index}] ${rule}, got ${w[bad.index]}`);
+      throw new RangeError(`${where}: weights[${bad.index}] ${rule}, got ${w.view()[bad.index]}`);
     }
     const s = c.mean_finish(sums, c.scratch + MEAN * 8);
     if (s === internal.Status.zero_norm) throw new RangeError(`${where}: every weight is 0; the mean is undefined`);
@@ -549,6 +754,73 @@ export class RotationArray {
   }
 
   toString() {
-    return `RotationArray(length=${this.length})`;
+    return `RotationArray(length=${this.#n}${this.#h.freed ? ', freed' : ''})`;
   }
+}
+
+function checkTolerance(where, tolerance) {
+  if (typeof tolerance !== 'number' || !(tolerance >= 0) || tolerance === Infinity) {
+    throw new RangeError(`${where}: options.tolerance must be a finite number >= 0, got ${tolerance}`);
+  }
+}
+
+// ---------------------------------------------------------------- convert
+
+// The kinds of convert(), as src/core/batch.hpp's Kind: [code, numbers per element, name of one].
+const KINDS = {
+  quaternion: [0, 4, 'quaternion'],
+  matrix: [1, 9, 'matrix'],
+  angleAxis: [2, 4, 'angle-axis'],
+  rotationVector: [3, 3, 'rotation vector'],
+  mrp: [4, 3, 'MRP vector'],
+  rodrigues: [5, 3, 'Rodrigues vector'],
+};
+const EULER = 6;
+const CONVERT_DEFAULT = Object.freeze({ degrees: false, scalarFirst: true, tolerance: 1e-6, orthonormalize: false });
+
+/** A kind of convert() as { code (kind | axes << 4 | intrinsic << 10), width, what }. */
+function kindOf(where, name, kind) {
+  if (typeof kind === 'string' && Object.hasOwn(KINDS, kind)) {
+    const [code, width, what] = KINDS[kind];
+    return { code, width, what };
+  }
+  if (typeof kind === 'string' && kind.startsWith('euler:')) {
+    const { axes, intrinsic } = parseSequence(where, kind.slice(6));
+    return { code: EULER | (axes[0] << 4) | (axes[1] << 6) | (axes[2] << 8) | (intrinsic ? 1 << 10 : 0), width: 3, what: 'angle triple' };
+  }
+  throw new TypeError(`${where}: ${name} must be one of ${Object.keys(KINDS).map((k) => `'${k}'`).join(', ')} or 'euler:SEQ' (such as 'euler:ZYX'), got ${describe(kind)}`);
+}
+
+/**
+ * Many rotations from one kind to another, one core pass per chunk (see
+ * docs/API.md). Plain arrays go through the scratch buffer, HeapArrays in
+ * place. (from, input, to, out?, options?) or (from, input, to, options).
+ */
+export function convert(from, input, to, out, options) {
+  const where = 'convert';
+  const c = core(where);
+  if (options === undefined && out !== undefined && out !== null && !ArrayBuffer.isView(out) && !heapParts(out) &&
+    !(typeof out === 'object' && 'array' in out)) {
+    options = out;
+    out = undefined;
+  }
+  const a = kindOf(where, 'from', from);
+  const b = kindOf(where, 'to', to);
+  const { degrees, scalarFirst, tolerance, orthonormalize } = readOptions(where, options, CONVERT_DEFAULT);
+  checkTolerance(where, tolerance);
+  const scale = degrees ? DEG : 1;
+  const src = source(where, 'input', input, a.width, a.what);
+  const n = src.length / a.width;
+  const target = output(where, out, b.width * n, `${b.width} per rotation`);
+  noOverlap(where, src, a.width, target, b.width);
+  const bad = run(c, n, [operand(src, a.width, 0), { ...operand(target, b.width, 0), output: true }],
+    (p, count) => c.convert(a.code, p[0], count, b.code, scalarFirst, scale, tolerance, orthonormalize, p[1]));
+  if (bad) {
+    if (bad.status === internal.Status.half_turn) {
+      throw new RangeError(`${where}: rotation ${bad.index} (input[${bad.index * a.width}..${bad.index * a.width + a.width - 1}]) is a half turn, which has no Rodrigues (Gibbs) vector (tan(angle/2) is infinite): ${describe(element(src.view(), bad.index, a.width))}`);
+    }
+    throw elementError(where, 'input', a.what, src.view(), a.width, bad.index, bad.status,
+      [c.errorDetail(0), c.errorDetail(1), tolerance]);
+  }
+  return target.result;
 }

@@ -163,7 +163,7 @@ test('out arguments: written, returned, checked; apply may work in place', () =>
     assert.equal(withOut(out), out, `${name} returns out`);
     assert.deepEqual(out, fresh(), name);
   }
-  throwsWith(() => rs.toMatrices(new Float64Array(9 * N - 1)), TypeError, new RegExp(`out must be a Float64Array of length ${9 * N} \\(9 per rotation\\), got length ${9 * N - 1}`));
+  throwsWith(() => rs.toMatrices(new Float64Array(9 * N - 1)), TypeError, new RegExp(`out must be a Float64Array or a HeapArray of length ${9 * N} \\(9 per rotation\\), got length ${9 * N - 1}`));
   throwsWith(() => rs.toMatrices(new Array(9 * N).fill(0)), TypeError, /out must be a Float64Array/);
   throwsWith(() => rs.magnitudes(new Float32Array(N)), TypeError, /out must be a Float64Array/);
   const inPlace = Float64Array.from(V);
@@ -189,7 +189,7 @@ test('lengths that do not fit together are TypeErrors naming both', () => {
   throwsWith(() => rs.toEuler('ZYZX'), RangeError, /seq must be 3 letters/);
   throwsWith(() => rs.toRotationVectors(new Float64Array(3 * N), new Float64Array(3 * N)), TypeError, /pass \(out\), \(options\) or \(options, out\)/);
   throwsWith(() => rs.slerp(rs, '0.5'), TypeError, /t must be a number, or one number per element/);
-  throwsWith(() => rs.mean('1'), TypeError, /weights must be a Float64Array \(or an array of numbers\) of one number per rotation/);
+  throwsWith(() => rs.mean('1'), TypeError, /weights must be a Float64Array, a HeapArray \(or an array of numbers\) of one number per rotation/);
 });
 
 test('a bad element in the middle: RangeError naming its index and value; nothing returned; the module keeps working', () => {
@@ -344,21 +344,28 @@ test('mean accumulates chunk by chunk: 10^5 copies of two rotations give their b
 
 // ------------------------------------------------------------------ big
 
-test('10^6-element round trips, and the WASM heap does not grow', () => {
+test('10^6-element round trips; freed arrays give their memory back for the next ones', () => {
   const n = 1e6;
-  const heap = wasmHeapBytes();
   const q = uniform(4 * n);
-  const a = RotationArray.fromQuaternions(q);
-  const qa = a.toQuaternions();
-  const viaMatrices = RotationArray.fromMatrices(a.toMatrices()).toQuaternions();
-  const viaVectors = RotationArray.fromRotationVectors(a.toRotationVectors()).toQuaternions();
-  const viaEuler = RotationArray.fromEuler('zxz', a.toEuler('zxz')).toQuaternions();
-  let worst = 0;
-  for (let k = 0; k < 4 * n; ++k) {
-    worst = Math.max(worst, Math.abs(viaMatrices[k] - qa[k]), Math.abs(viaVectors[k] - qa[k]), Math.abs(viaEuler[k] - qa[k]));
-  }
-  assert.ok(worst < 1e-14, `worst round-trip difference ${worst}`);
-  const back = a.multiply(a.inverse()).magnitudes();
-  assert.ok(back.every((x) => x < 1e-14));
+  const roundTrips = () => {
+    const made = [];
+    const keep = (rs) => (made.push(rs), rs);
+    const a = keep(RotationArray.fromQuaternions(q));
+    const qa = a.toQuaternions();
+    const viaMatrices = keep(RotationArray.fromMatrices(a.toMatrices())).toQuaternions();
+    const viaVectors = keep(RotationArray.fromRotationVectors(a.toRotationVectors())).toQuaternions();
+    const viaEuler = keep(RotationArray.fromEuler('zxz', a.toEuler('zxz'))).toQuaternions();
+    let worst = 0;
+    for (let k = 0; k < 4 * n; ++k) {
+      worst = Math.max(worst, Math.abs(viaMatrices[k] - qa[k]), Math.abs(viaVectors[k] - qa[k]), Math.abs(viaEuler[k] - qa[k]));
+    }
+    assert.ok(worst < 1e-14, `worst round-trip difference ${worst}`);
+    const back = keep(keep(a.inverse()) && a.multiply(made.at(-1))).magnitudes();
+    assert.ok(back.every((x) => x < 1e-14));
+    for (const rs of made) rs.free();
+  };
+  roundTrips();
+  const heap = wasmHeapBytes();
+  roundTrips();
   assert.equal(wasmHeapBytes(), heap);
 });

@@ -1,6 +1,6 @@
 // Type-checked (never run) by tests/node/types.test.mjs: touches every public
 // name of index.d.ts; the @ts-expect-error lines must fail to type-check.
-import { init, version, so3, Rotation, RotationArray, type AngleAxisPairs, type EulerAngles, type EulerFamily, type Matrix3,
+import { init, version, so3, Rotation, RotationArray, HeapArray, type AngleAxisPairs, type EulerAngles, type EulerFamily, type Matrix3,
   type MatrixInspection, type NearestRotation, type RotationExplanation, type VectorAlignment, type SO3, type Vector3,
   frames, type Frames, type BasisChange, type ConventionInfo, type Convention } from 'rotcalc';
 
@@ -112,6 +112,23 @@ async function main(): Promise<void> {
   const avg: Rotation = rr.mean();
   const weighted: Rotation = rr.mean(new Float64Array([1, 2]));
   console.log(n, outs, ops, avg, weighted, rs.toString());
+
+  const hm: HeapArray = lib.memory.alloc(9);
+  const view: Float64Array = hm.array;
+  const inPlace: HeapArray = rs.toMatrices(hm);
+  const converted: Float64Array = lib.convert('quaternion', new Float64Array(4), 'euler:ZYX', { degrees: true });
+  const intoHeap: HeapArray = lib.convert('quaternion', hm, 'matrix', lib.memory.alloc(9 * 9), { scalarFirst: false });
+  const fromHeap: RotationArray = RA.fromMatrices(hm);
+  const bytes: number = lib.memory.byteLength + hm.length + (hm.freed ? 1 : 0) + (fromHeap.freed ? 1 : 0);
+  console.log(view, inPlace, converted, intoHeap, bytes, rs.apply(hm, lib.memory.alloc(3)).array);
+  fromHeap.free();
+  hm.free();
+  // @ts-expect-error an unknown kind
+  lib.convert('quat', hm, 'matrix');
+  // @ts-expect-error misspelt option
+  lib.convert('matrix', hm, 'quaternion', { orthonormalise: true });
+  // @ts-expect-error HeapArray has no public constructor
+  new HeapArray();
 
   // @ts-expect-error RotationArray has no public constructor
   new RotationArray();
