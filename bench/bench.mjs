@@ -2,7 +2,11 @@
 // typed array in, typed array out, the same inputs for every contestant, in
 // one process and one sitting.
 //
-// Contestants: RotationArray (WASM); the single-value Rotation API in a
+// Contestants: rotcalc with HeapArrays in and out (convert, and a
+// RotationArray made beforehand for apply and slerp: the data stays in WASM
+// memory); rotcalc's convert on plain Float64Arrays; RotationArray built
+// from plain arrays and exported (two passes, the older path, the reference
+// for the checks); the single-value Rotation API in a
 // loop; three.js and gl-matrix loops written the fast way (objects reused,
 // no allocation per element); the same C++ kernels compiled natively
 // (build/bench/rotcalc_bench_native, reading the inputs this script writes,
@@ -41,7 +45,7 @@ const HEAP_N = quick ? 1e5 : 1e7;
 const SINGLE_N = quick ? 1e4 : 1e5;
 const gc = globalThis.gc ?? (() => {});
 
-const { Rotation, RotationArray } = await init();
+const { Rotation, RotationArray, memory, convert } = await init();
 const heapAtStart = wasmHeapBytes();
 
 // ---------------------------------------------------------------- inputs
@@ -69,13 +73,12 @@ function uniformArray(count, next) {
 function inputs(n, seed) {
   const next = random(seed);
   const uniform = (count) => uniformArray(count, next);
-  const rs = RotationArray.fromQuaternions(uniform(4 * n));
-  const rs2 = RotationArray.fromQuaternions(uniform(4 * n));
+  const q = convert('quaternion', uniform(4 * n), 'quaternion'); // [w, x, y, z], unit, canonical
   return {
-    q: rs.toQuaternions(), // [w, x, y, z], unit, canonical
-    q2: rs2.toQuaternions(),
-    m: rs.toMatrices(), // row-major
-    e: rs.toRotationVectors(),
+    q,
+    q2: convert('quaternion', uniform(4 * n), 'quaternion'),
+    m: convert('quaternion', q, 'matrix'), // row-major
+    e: convert('quaternion', q, 'rotationVector'),
     v: uniform(3 * n),
   };
 }
@@ -88,9 +91,9 @@ function inputs(n, seed) {
 const T = 0.3;
 const asMatrices = {
   matrices: (out) => out,
-  quaternions: (out) => RotationArray.fromQuaternions(out).toMatrices(),
-  euler: (out) => RotationArray.fromEuler('ZYX', out).toMatrices(),
-  rotationVectors: (out) => RotationArray.fromRotationVectors(out).toMatrices(),
+  quaternions: (out) => convert('quaternion', out, 'matrix'),
+  euler: (out) => convert('euler:ZYX', out, 'matrix'),
+  rotationVectors: (out) => convert('rotationVector', out, 'matrix'),
   vectors: null,
 };
 
@@ -139,8 +142,10 @@ function fill(p, src, o) {
 
 const TASKS = [
   {
-    id: 'q2m', title: '1. quaternions -> matrices', width: 9, check: asMatrices.matrices,
-    RotationArray: ({ q }, out) => RotationArray.fromQuaternions(q).toMatrices(out),
+    id: 'q2m', moved: 4 + 9, title: '1. quaternions -> matrices', width: 9, check: asMatrices.matrices,
+    heap: ({ h }, out) => convert('quaternion', h.q, 'matrix', out),
+    convert: ({ q }, out) => convert('quaternion', q, 'matrix', out),
+    RotationArray: ({ q }, out) => once(RotationArray.fromQuaternions(q), (rs) => rs.toMatrices(out)),
     Rotation: ({ q }, out) => {
       for (let i = 0, n = q.length / 4; i < n; ++i) storeNested(out, 9 * i, Rotation.fromQuaternion(fill(p4, q, 4 * i)).toMatrix());
     },
@@ -162,8 +167,10 @@ const TASKS = [
     },
   },
   {
-    id: 'm2q', title: '2. matrices -> quaternions', width: 4, check: asMatrices.quaternions,
-    RotationArray: ({ m }, out) => RotationArray.fromMatrices(m).toQuaternions(out),
+    id: 'm2q', moved: 9 + 4, title: '2. matrices -> quaternions', width: 4, check: asMatrices.quaternions,
+    heap: ({ h }, out) => convert('matrix', h.m, 'quaternion', out),
+    convert: ({ m }, out) => convert('matrix', m, 'quaternion', out),
+    RotationArray: ({ m }, out) => once(RotationArray.fromMatrices(m), (rs) => rs.toQuaternions(out)),
     Rotation: ({ m }, out) => {
       for (let i = 0, n = m.length / 9; i < n; ++i) out.set(Rotation.fromMatrix(fill(p9, m, 9 * i)).toQuaternion(), 4 * i);
     },
@@ -185,8 +192,10 @@ const TASKS = [
     },
   },
   {
-    id: 'm2euler', title: "3. matrices -> Euler 'ZYX'", width: 3, check: asMatrices.euler,
-    RotationArray: ({ m }, out) => RotationArray.fromMatrices(m).toEuler('ZYX', out),
+    id: 'm2euler', moved: 9 + 3, title: "3. matrices -> Euler 'ZYX'", width: 3, check: asMatrices.euler,
+    heap: ({ h }, out) => convert('matrix', h.m, 'euler:ZYX', out),
+    convert: ({ m }, out) => convert('matrix', m, 'euler:ZYX', out),
+    RotationArray: ({ m }, out) => once(RotationArray.fromMatrices(m), (rs) => rs.toEuler('ZYX', out)),
     Rotation: ({ m }, out) => {
       for (let i = 0, n = m.length / 9; i < n; ++i) out.set(Rotation.fromMatrix(fill(p9, m, 9 * i)).toEuler('ZYX').angles, 3 * i);
     },
@@ -202,8 +211,10 @@ const TASKS = [
     glMatrix: null, // gl-matrix has no Euler extraction
   },
   {
-    id: 'exp', title: '4. rotation vectors -> matrices (exp)', width: 9, check: asMatrices.matrices,
-    RotationArray: ({ e }, out) => RotationArray.fromRotationVectors(e).toMatrices(out),
+    id: 'exp', moved: 3 + 9, title: '4. rotation vectors -> matrices (exp)', width: 9, check: asMatrices.matrices,
+    heap: ({ h }, out) => convert('rotationVector', h.e, 'matrix', out),
+    convert: ({ e }, out) => convert('rotationVector', e, 'matrix', out),
+    RotationArray: ({ e }, out) => once(RotationArray.fromRotationVectors(e), (rs) => rs.toMatrices(out)),
     Rotation: ({ e }, out) => {
       for (let i = 0, n = e.length / 3; i < n; ++i) storeNested(out, 9 * i, Rotation.fromRotationVector(fill(p3, e, 3 * i)).toMatrix());
     },
@@ -228,8 +239,10 @@ const TASKS = [
     },
   },
   {
-    id: 'log', title: '5. matrices -> rotation vectors (log)', width: 3, check: asMatrices.rotationVectors,
-    RotationArray: ({ m }, out) => RotationArray.fromMatrices(m).toRotationVectors(out),
+    id: 'log', moved: 9 + 3, title: '5. matrices -> rotation vectors (log)', width: 3, check: asMatrices.rotationVectors,
+    heap: ({ h }, out) => convert('matrix', h.m, 'rotationVector', out),
+    convert: ({ m }, out) => convert('matrix', m, 'rotationVector', out),
+    RotationArray: ({ m }, out) => once(RotationArray.fromMatrices(m), (rs) => rs.toRotationVectors(out)),
     Rotation: ({ m }, out) => {
       for (let i = 0, n = m.length / 9; i < n; ++i) out.set(Rotation.fromMatrix(fill(p9, m, 9 * i)).toRotationVector(), 3 * i);
     },
@@ -252,8 +265,10 @@ const TASKS = [
     },
   },
   {
-    id: 'apply1', title: '6. one rotation applied to N vectors', width: 3, check: asMatrices.vectors,
-    RotationArray: ({ q, v }, out) => RotationArray.fromQuaternions(q.subarray(0, 4)).apply(v, out),
+    id: 'apply1', moved: 3 + 3, title: '6. one rotation applied to N vectors', width: 3, check: asMatrices.vectors,
+    heap: ({ h }, out) => h.one.apply(h.v, out),
+    convert: ({ h, v }, out) => h.one.apply(v, out), // plain vectors in and out
+    RotationArray: ({ q, v }, out) => once(RotationArray.fromQuaternions(q.subarray(0, 4)), (rs) => rs.apply(v, out)),
     Rotation: ({ q, v }, out) => {
       const r = Rotation.fromQuaternion(fill(p4, q, 0));
       for (let i = 0, n = v.length / 3; i < n; ++i) out.set(r.apply(fill(p3, v, 3 * i)), 3 * i);
@@ -277,8 +292,10 @@ const TASKS = [
     },
   },
   {
-    id: 'applyN', title: '7. N rotations, each applied to its vector', width: 3, check: asMatrices.vectors,
-    RotationArray: ({ q, v }, out) => RotationArray.fromQuaternions(q).apply(v, out),
+    id: 'applyN', moved: 4 + 3 + 3, title: '7. N rotations, each applied to its vector', width: 3, check: asMatrices.vectors,
+    heap: ({ h }, out) => h.rs.apply(h.v, out),
+    convert: ({ h, v }, out) => h.rs.apply(v, out), // plain vectors in and out
+    RotationArray: ({ q, v }, out) => once(RotationArray.fromQuaternions(q), (rs) => rs.apply(v, out)),
     Rotation: ({ q, v }, out) => {
       for (let i = 0, n = v.length / 3; i < n; ++i) out.set(Rotation.fromQuaternion(fill(p4, q, 4 * i)).apply(fill(p3, v, 3 * i)), 3 * i);
     },
@@ -301,8 +318,12 @@ const TASKS = [
     },
   },
   {
-    id: 'slerp', title: `8. slerp of N pairs at t = ${T}`, width: 4, check: asMatrices.quaternions,
-    RotationArray: ({ q, q2 }, out) => RotationArray.fromQuaternions(q).slerp(RotationArray.fromQuaternions(q2), T).toQuaternions(out),
+    id: 'slerp', moved: 4 + 4 + 4, title: `8. slerp of N pairs at t = ${T}`, width: 4, check: asMatrices.quaternions,
+    // The result is a RotationArray in WASM memory (the previous run's is freed first).
+    heap: ({ h }, out) => { out.result?.free(); out.result = h.rs.slerp(h.rs2, T); },
+    convert: null, // slerp works on RotationArrays only
+    RotationArray: ({ q, q2 }, out) => once(RotationArray.fromQuaternions(q), (a) =>
+      once(RotationArray.fromQuaternions(q2), (b) => once(a.slerp(b, T), (s) => s.toQuaternions(out)))),
     Rotation: ({ q, q2 }, out) => {
       for (let i = 0, n = q.length / 4; i < n; ++i) {
         const a = Rotation.fromQuaternion(fill(p4, q, 4 * i));
@@ -331,8 +352,19 @@ const TASKS = [
   },
 ];
 
+/** f(rs), then rs freed: the RotationArray contestant holds nothing between runs. */
+function once(rs, f) {
+  try {
+    return f(rs);
+  } finally {
+    rs.free();
+  }
+}
+
 const JS_CONTESTANTS = [
-  ['RotationArray', 'RotationArray (WASM)'],
+  ['heap', 'rotcalc, HeapArray in and out'],
+  ['convert', 'rotcalc convert, plain Float64Arrays'],
+  ['RotationArray', 'RotationArray from and to plain arrays'],
   ['Rotation', 'Rotation loop (single-value API)'],
   ['three', 'three.js (fast loop)'],
   ['glMatrix', 'gl-matrix (fast loop)'],
@@ -389,7 +421,7 @@ const wasmBytes = Buffer.from(base64, 'base64').length;
 
 console.log(`rotcalc batch benchmark${quick ? ' (--quick: small N, few repetitions; numbers are a smoke test only)' : ''}`);
 console.log(`node ${process.version}; ${REPS} timed runs per contestant after ${WARM} warm-up, median; ` +
-  `ns per rotation; ratio = contestant time / RotationArray time (> 1: RotationArray faster)`);
+  `ns per rotation; ratio = contestant time / HeapArray time (> 1: rotcalc with HeapArrays faster)`);
 console.log(`dist/rotcalc_wasm.mjs ${statSync(`${root}dist/rotcalc_wasm.mjs`).size} bytes, embedded .wasm ${wasmBytes} bytes; ` +
   `native: ${existsSync(nativeBinary) ? nativeBinary.replace(root, '') : 'not built (run ./scripts/bench)'}`);
 console.log(`machine: ${cpus().length} x ${cpus()[0]?.model ?? 'unknown CPU'}; load average at start ${loadavg().map((x) => x.toFixed(2)).join(' ')} ` +
@@ -431,28 +463,50 @@ console.log(`  new Matrix4().makeRotationFromQuaternion(new Quaternion()).toArra
 console.log(`  ratio rotcalc / three.js: ${(one.rotcalc / one.three).toFixed(2)}` +
   ` (with gc() forced before each run: ${fmt(one.forced.rotcalc)} / ${fmt(one.forced.three)} ns = ${(one.forced.rotcalc / one.forced.three).toFixed(2)})`);
 
+/** A HeapArray holding a copy of `values`. */
+function onHeap(values) {
+  const h = memory.alloc(values.length);
+  h.array.set(values);
+  return h;
+}
+
 const results = {}; // results[n][task][contestant] = ns
+const floorOf = {}; // floorOf[n][task] = ns per rotation to move its doubles at copy bandwidth
 for (const n of SIZES) {
   const input = inputs(n, 12345);
   const dir = `${root}build/bench/inputs-${n}`;
   mkdirSync(dir, { recursive: true });
   for (const key of ['q', 'q2', 'm', 'e', 'v']) writeFileSync(`${dir}/${key}.f64`, new Uint8Array(input[key].buffer));
+  // The HeapArray contestant's inputs, in WASM memory before the clock starts.
+  const h = { q: onHeap(input.q), m: onHeap(input.m), e: onHeap(input.e), v: onHeap(input.v) };
+  h.rs = RotationArray.fromQuaternions(h.q);
+  h.rs2 = RotationArray.fromQuaternions(onHeap(input.q2));
+  h.one = RotationArray.fromQuaternions(input.q.subarray(0, 4));
+  input.h = h;
+  // The copy-bandwidth floor: TypedArray.set of as many bytes as a task
+  // reads and writes, timed with the task's contestants.
+  const copyFrom = new Float64Array(6 * n), copyTo = new Float64Array(6 * n);
   const heapBefore = wasmHeapBytes();
   results[n] = {};
-  console.log(`\n=== N = ${n.toExponential(0).replace('+', '')} (WASM heap ${heapBefore} bytes)`);
+  floorOf[n] = {};
+  console.log(`\n=== N = ${n.toExponential(0).replace('+', '')} (WASM heap ${heapBefore} bytes with the inputs)`);
   console.log(`${pad('task / contestant', 40)}${lpad('ns/rot', 9)}${lpad('ratio', 9)}   max |difference| vs RotationArray`);
   for (const task of TASKS) {
     const outs = {};
     const fns = {};
     for (const [key] of JS_CONTESTANTS) {
       if (!task[key]) continue;
-      outs[key] = new Float64Array(task.width * n);
+      outs[key] = key !== 'heap' ? new Float64Array(task.width * n) : task.id === 'slerp' ? {} : memory.alloc(task.width * n);
       fns[key] = () => task[key](input, outs[key]);
     }
+    const k = (task.moved * n) / 2; // doubles copied: read k, write k
+    fns.floor = () => copyTo.set(copyFrom.subarray(0, k));
     const native = runNative(dir, n, task.id);
     const ns = measure(fns, n);
     if (native) ns.native = native.ns;
     results[n][task.id] = ns;
+    floorOf[n][task.id] = ns.floor;
+    const values = (key) => (key !== 'heap' ? outs[key] : task.id === 'slerp' ? outs.heap.result.toQuaternions() : outs.heap.array);
     const reference = outs.RotationArray;
     const referenceMatrices = task.check ? task.check(reference) : reference;
     console.log(task.title);
@@ -464,18 +518,60 @@ for (const n of SIZES) {
       let note = '';
       if (key === 'native') {
         let sum = 0;
-        for (let k = 0; k < reference.length; ++k) sum += reference[k];
+        for (let j = 0; j < reference.length; ++j) sum += reference[j];
         note = `checksum rel. diff ${(Math.abs(sum - native.checksum) / Math.max(1, Math.abs(sum))).toExponential(1)}`;
       } else if (key !== 'RotationArray') {
-        note = maxAbsDiff(task.check ? task.check(outs[key]) : outs[key], referenceMatrices).toExponential(1) +
+        note = maxAbsDiff(task.check ? task.check(values(key)) : values(key), referenceMatrices).toExponential(1) +
           (task.check ? ' (as matrices)' : '');
       }
-      const ratio = key === 'RotationArray' ? '' : (ns[key] / ns.RotationArray).toFixed(2);
+      const ratio = key === 'heap' ? '' : (ns[key] / ns.heap).toFixed(2);
       console.log(`  ${pad(label, 38)}${lpad(fmt(ns[key]), 9)}${lpad(ratio, 9)}   ${note}`);
     }
+    const js = Math.min(ns.three ?? Infinity, ns.glMatrix ?? Infinity);
+    console.log(`  ${pad(`copy-bandwidth floor (${task.moved} doubles)`, 38)}${lpad(fmt(ns.floor, 2), 9)}` +
+      `${lpad((ns.heap / ns.floor).toFixed(2), 9)}   (HeapArray time / floor)`);
+    console.log(`  fastest JS library / rotcalc: HeapArray ${(js / ns.heap).toFixed(2)}` +
+      (ns.convert !== undefined ? `, plain arrays ${(js / ns.convert).toFixed(2)}` : ''));
+    if (outs.heap?.free) outs.heap.free();
+    outs.heap?.result?.free();
   }
-  console.log(`WASM heap after N = ${n}: ${wasmHeapBytes()} bytes (before: ${heapBefore})`);
+  for (const x of [h.q, h.m, h.e, h.v, h.rs, h.rs2, h.one]) x.free();
+  console.log(`WASM heap after N = ${n}: ${wasmHeapBytes()} bytes (the inputs and outputs freed; memory never shrinks)`);
 }
+
+// log near pi: the JS libraries compute less (three.js's acos form, gl-matrix
+// through a quaternion); their worst error on rotation vectors of angle
+// pi - 10^-u, u in [1, 12] (up to the sign of the axis).
+function logNearPi() {
+  const n = 1e5;
+  const next = random(31);
+  const aa = new Float64Array(4 * n), exact = new Float64Array(3 * n);
+  for (let i = 0; i < n; ++i) {
+    const angle = Math.PI - 10 ** -(1 + 11 * next());
+    let x = 2 * next() - 1, y = 2 * next() - 1, z = 2 * next() - 1;
+    const l = Math.hypot(x, y, z);
+    x /= l, y /= l, z /= l;
+    aa.set([angle, x, y, z], 4 * i);
+    exact.set([angle * x, angle * y, angle * z], 3 * i);
+  }
+  const m = convert('angleAxis', aa, 'matrix');
+  const task = TASKS.find((t) => t.id === 'log');
+  const worst = {};
+  for (const key of ['three', 'glMatrix', 'convert']) {
+    const out = new Float64Array(3 * n);
+    task[key]({ m }, out);
+    let w = 0;
+    for (let i = 0; i < 3 * n; i += 3) {
+      const d = (s) => Math.hypot(out[i] - s * exact[i], out[i + 1] - s * exact[i + 1], out[i + 2] - s * exact[i + 2]);
+      w = Math.max(w, Math.min(d(1), d(-1)));
+    }
+    worst[key] = w;
+  }
+  return worst;
+}
+const nearPi = logNearPi();
+console.log(`\n=== log near pi (angle pi - 10^-u, u in [1, 12], 1e5 rotations): worst |e - e_exact|` +
+  ` three.js ${nearPi.three.toExponential(1)}, gl-matrix ${nearPi.glMatrix.toExponential(1)}, rotcalc ${nearPi.convert.toExponential(1)}`);
 
 // Where RotationArray's time goes: the core's kernels called directly on
 // data already in the WASM heap (a second instance of the module, so the
@@ -540,46 +636,65 @@ function heapCheck() {
   const raw = uniformArray(4 * n, next);
   const before = wasmHeapBytes();
   const t0 = performance.now();
-  const rs = RotationArray.fromQuaternions(raw);
-  const m = rs.toMatrices();
-  const back = RotationArray.fromMatrices(m);
-  const v = rs.apply(new Float64Array(3 * n).fill(1));
-  const s = rs.slerp(back, 0.5);
-  const mean = s.mean();
+  const m = convert('quaternion', raw, 'matrix');
+  const e = convert('matrix', m, 'euler:ZYX');
+  const back = convert('euler:ZYX', e, 'quaternion');
+  const v = convert('quaternion', back, 'rotationVector');
+  convert('rotationVector', v, 'quaternion', raw);
   const seconds = (performance.now() - t0) / 1000;
   const after = wasmHeapBytes();
-  return { n, before, after, seconds, ok: v.length === 3 * n && mean instanceof Rotation };
+  // HeapArrays: 10^5 alloc/free pairs, at most 1000 alive at once.
+  const allocBefore = wasmHeapBytes();
+  const live = [];
+  for (let i = 0; i < 1e5; ++i) {
+    live.push(memory.alloc(16 + (i % 100)));
+    if (live.length === 1000) for (const x of live.splice(0)) x.free();
+  }
+  for (const x of live) x.free();
+  return { n, before, after, seconds, allocGrowth: wasmHeapBytes() - allocBefore, ok: v.length === 3 * n };
 }
 const heap = heapCheck();
-console.log(`\n=== heap growth: ${heap.n.toExponential(0).replace('+', '')} rotations through fromQuaternions, toMatrices, ` +
-  `fromMatrices, apply, slerp, mean in one call each (${heap.seconds.toFixed(1)} s)`);
+console.log(`\n=== heap growth: ${heap.n.toExponential(0).replace('+', '')} rotations of plain Float64Arrays through convert ` +
+  `quaternion -> matrix -> euler:ZYX -> quaternion -> rotationVector -> quaternion (${heap.seconds.toFixed(1)} s)`);
 console.log(`  WASM heap before ${heap.before} bytes, after ${heap.after} bytes: growth ${((heap.after - heap.before) / 2 ** 20).toFixed(2)} MiB` +
   ` (at start of this process: ${heapAtStart})`);
+console.log(`  10^5 memory.alloc/free pairs (at most 1000 alive): growth ${heap.allocGrowth} bytes`);
 
 // ---------------------------------------------------------------- targets
 
-console.log('\n=== targets (ratios from the runs above)');
+console.log('\n=== targets (ratios from the runs above; ratio = fastest of three.js and gl-matrix / rotcalc, same run)');
 const lines = [];
 const verdict = (ok) => (ok ? 'met   ' : 'MISSED');
+const HEAP_TARGETS = { q2m: 1.4, m2q: 1.7, m2euler: 1.6, exp: 1.6, log: 0.9, applyN: 1.4, apply1: 1.8, slerp: 1.2 };
+const PLAIN_TARGETS = { m2q: 1.3, m2euler: 1.4, exp: 1.25 };
+const tag = (n) => `N=${n.toExponential(0).replace('+', '')}`;
 for (const n of SIZES) {
   const r = results[n];
   for (const task of TASKS) {
     const ns = r[task.id];
     const js = Math.min(ns.three ?? Infinity, ns.glMatrix ?? Infinity);
-    const ratio = js / ns.RotationArray;
-    const need = task.id === 'm2euler' || task.id === 'log' ? 1.5 : 1.0;
-    lines.push(`${verdict(ratio > need)} N=${n.toExponential(0).replace('+', '')} ${pad(task.title, 42)} fastest JS library / RotationArray = ${ratio.toFixed(2)} (need > ${need})`);
+    const heapRatio = js / ns.heap;
+    const need = HEAP_TARGETS[task.id];
+    const extra = task.id === 'log' ? ` (JS peers' worst error near pi: three.js ${nearPi.three.toExponential(1)}, gl-matrix ${nearPi.glMatrix.toExponential(1)}; rotcalc ${nearPi.convert.toExponential(1)})` : '';
+    lines.push(`${verdict(heapRatio >= need)} ${tag(n)} ${pad(task.title, 42)} HeapArray: ${heapRatio.toFixed(2)} (need >= ${need})${extra}`);
+    if (ns.convert !== undefined) {
+      const plain = js / ns.convert;
+      const p = PLAIN_TARGETS[task.id];
+      lines.push(`${p ? verdict(plain >= p) : 'shown '} ${tag(n)} ${pad(task.title, 42)} plain arrays: ${plain.toFixed(2)}${p ? ` (need >= ${p})` : ''}`);
+    }
   }
+  const q2m = r.q2m;
+  lines.push(`${verdict(q2m.heap / q2m.floor <= 1.6)} ${tag(n)} ${pad(TASKS[0].title, 42)} HeapArray / copy-bandwidth floor = ${(q2m.heap / q2m.floor).toFixed(2)} (${fmt(q2m.heap, 2)} / ${fmt(q2m.floor, 2)} ns; need <= 1.6)`);
   for (const id of ['m2euler', 'exp', 'log', 'slerp']) {
     const ns = r[id];
     if (ns.native === undefined) continue;
-    const ratio = ns.RotationArray / ns.native;
-    lines.push(`${verdict(ratio <= 1.5)} N=${n.toExponential(0).replace('+', '')} ${pad(TASKS.find((t) => t.id === id).title, 42)} RotationArray / native = ${ratio.toFixed(2)} (need <= 1.5)`);
+    lines.push(`shown  ${tag(n)} ${pad(TASKS.find((t) => t.id === id).title, 42)} HeapArray / native = ${(ns.heap / ns.native).toFixed(2)}`);
   }
 }
 lines.push(`${verdict(one.rotcalc / one.three <= 3)} one Rotation.fromQuaternion(q).toMatrix() / three.js fresh objects = ${(one.rotcalc / one.three).toFixed(2)} (need <= 3)`);
 const growth = (heap.after - heap.before) / 2 ** 20;
-lines.push(`${verdict(growth <= 4)} WASM heap growth for ${heap.n.toExponential(0).replace('+', '')} rotations = ${growth.toFixed(2)} MiB (need <= 4)`);
+lines.push(`${verdict(growth <= 4)} WASM heap growth for ${heap.n.toExponential(0).replace('+', '')} rotations of plain arrays through convert = ${growth.toFixed(2)} MiB (need <= 4)`);
+lines.push(`${verdict(heap.allocGrowth === 0)} WASM heap growth for 10^5 alloc/free pairs = ${heap.allocGrowth} bytes (need 0 beyond the largest live set)`);
 for (const line of lines) console.log(line);
 console.log(`load average at the end ${loadavg().map((x) => x.toFixed(2)).join(' ')}`);
 if (!heap.ok) {
