@@ -64,7 +64,8 @@ enum Route : int {
   euler_q = 13,     // fromEuler(seq, angles)                 -> quaternion
   q_euler = 14,     // fromQuaternion(q).toEuler(seq)
   R_euler = 15,     // fromMatrix(R).toEuler(seq)
-  orthonormal = 16  // fromMatrix(M, { orthonormalize: true }).toMatrix()
+  orthonormal = 16,  // fromMatrix(M, { orthonormalize: true }).toMatrix()
+  convert_q_R = 17   // convert('quaternion', q, 'matrix'): R(q) over |q|^2, q not normalised
 };
 
 struct Sequence {
@@ -97,7 +98,7 @@ rotcalc::EulerSequence core_sequence(const Sequence& s) {
 int input_size(Route r) {
   switch (r) {
     case R_to_q: case R_q_R: case log_R: case aa_R: case R_euler: case orthonormal: return 9;
-    case q_to_R: case q_R_q: case log_q: case aa_q: case pairs_q: case q_euler: return 4;
+    case q_to_R: case q_R_q: case log_q: case aa_q: case pairs_q: case q_euler: case convert_q_R: return 4;
     case exp_R: case exp_log: case euler_q: return 3;
     case aa_aa: return 4;
   }
@@ -106,7 +107,7 @@ int input_size(Route r) {
 int output_size(Route r) {
   switch (r) {
     case R_to_q: case q_R_q: case euler_q: return 4;
-    case q_to_R: case R_q_R: case exp_R: case orthonormal: return 9;
+    case q_to_R: case R_q_R: case exp_R: case orthonormal: case convert_q_R: return 9;
     case log_R: case log_q: case exp_log: case q_euler: case R_euler: return 3;
     case aa_q: case aa_R: case aa_aa: return 4;
     case pairs_q: return 10;
@@ -141,6 +142,12 @@ std::vector<double> run_native(Route route, const Sequence* seq, const std::vect
       good = ok(rotcalc::from_matrices(x, n, tol, false, q.data(), nullptr), route);
       rotcalc::to_matrices(q.data(), n, o);
       break;
+    case convert_q_R: {
+      rotcalc::Representation from, to;
+      to.kind = rotcalc::Kind::matrix;
+      good = ok(rotcalc::convert(from, x, n, to, rotcalc::ConvertOptions{}, o), route);
+      break;
+    }
     case q_R_q:
       good = ok(rotcalc::from_quaternions(x, n, true, q.data()), route);
       rotcalc::to_matrices(q.data(), n, mid.data());
@@ -330,6 +337,7 @@ std::vector<double> run_eigen(Route route, const Sequence* seq, const std::vecto
     switch (route) {
       case R_to_q: put_q(Quaterniond(get_R(x)), o); break;
       case q_to_R: put_R(eigen_q(x).toRotationMatrix(), o); break;
+      case convert_q_R: put_R(eigen_q(x).toRotationMatrix(), o); break;
       case R_q_R: put_R(Quaterniond(get_R(x)).toRotationMatrix(), o); break;
       case q_R_q: put_q(Quaterniond(eigen_q(x).toRotationMatrix()), o); break;
       case log_R: put_e(AngleAxisd(get_R(x)), o); break;
@@ -635,6 +643,9 @@ void evaluate_D(Report& report, Wasm* wasm, const std::string& fam,
   });
   each(q_to_R, in.q, [&](int impl, std::size_t i, const double* o) {
     add("q -> R", "entry", none(), impl, entry_error(o, refs[i].R));
+  });
+  each(convert_q_R, in.q, [&](int impl, std::size_t i, const double* o) {
+    add("q -> R (convert, q as given)", "entry", 4.0, impl, entry_error(o, refs[i].R));
   });
   each(R_q_R, in.R, [&](int impl, std::size_t i, const double* o) {
     add("R -> q -> R", "entry", 4.0, impl, entry_error(o, refs[i].R));

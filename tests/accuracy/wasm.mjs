@@ -41,6 +41,7 @@ const routes = {
   15: [9, 3, (n, s) => m.from_matrices(A, n, tolerance, false, B, 0) ||
     (m.to_euler(s[0], s[1], s[2], s[3], B, n, 1, C, 0), 0)],
   16: [9, 9, (n) => m.from_matrices(A, n, 0, true, B, 0) || (m.to_matrices(B, n, C), 0)],
+  17: [4, 9, (n) => m.convert(0, A, n, 1, true, 1, tolerance, false, C)],
 };
 
 // Buffered exact-length reads from stdin.
