@@ -28,7 +28,6 @@ import { Euler, Matrix4, Quaternion, Vector3, Vector4 } from 'three';
 import glMatrix from 'gl-matrix';
 import createRotcalcModule from '../dist/rotcalc_wasm.mjs';
 import { init } from '../src/js/index.mjs';
-import { wasmHeapBytes } from '../src/js/rotation_array.mjs';
 
 const { quat, mat3, vec3 } = glMatrix;
 const root = fileURLToPath(new URL('..', import.meta.url));
@@ -46,7 +45,7 @@ const SINGLE_N = quick ? 1e4 : 1e5;
 const gc = globalThis.gc ?? (() => {});
 
 const { Rotation, RotationArray, memory, convert } = await init();
-const heapAtStart = wasmHeapBytes();
+const heapAtStart = memory.byteLength;
 
 // ---------------------------------------------------------------- inputs
 
@@ -486,7 +485,7 @@ for (const n of SIZES) {
   // The copy-bandwidth floor: TypedArray.set of as many bytes as a task
   // reads and writes, timed with the task's contestants.
   const copyFrom = new Float64Array(6 * n), copyTo = new Float64Array(6 * n);
-  const heapBefore = wasmHeapBytes();
+  const heapBefore = memory.byteLength;
   results[n] = {};
   floorOf[n] = {};
   console.log(`\n=== N = ${n.toExponential(0).replace('+', '')} (WASM heap ${heapBefore} bytes with the inputs)`);
@@ -536,7 +535,7 @@ for (const n of SIZES) {
     outs.heap?.result?.free();
   }
   for (const x of [h.q, h.m, h.e, h.v, h.rs, h.rs2, h.one]) x.free();
-  console.log(`WASM heap after N = ${n}: ${wasmHeapBytes()} bytes (the inputs and outputs freed; memory never shrinks)`);
+  console.log(`WASM heap after N = ${n}: ${memory.byteLength} bytes (the inputs and outputs freed; memory never shrinks)`);
 }
 
 // log near pi: the JS libraries compute less (three.js's acos form, gl-matrix
@@ -634,7 +633,7 @@ function heapCheck() {
   const n = HEAP_N;
   const next = random(99);
   const raw = uniformArray(4 * n, next);
-  const before = wasmHeapBytes();
+  const before = memory.byteLength;
   const t0 = performance.now();
   const m = convert('quaternion', raw, 'matrix');
   const e = convert('matrix', m, 'euler:ZYX');
@@ -642,16 +641,16 @@ function heapCheck() {
   const v = convert('quaternion', back, 'rotationVector');
   convert('rotationVector', v, 'quaternion', raw);
   const seconds = (performance.now() - t0) / 1000;
-  const after = wasmHeapBytes();
+  const after = memory.byteLength;
   // HeapArrays: 10^5 alloc/free pairs, at most 1000 alive at once.
-  const allocBefore = wasmHeapBytes();
+  const allocBefore = memory.byteLength;
   const live = [];
   for (let i = 0; i < 1e5; ++i) {
     live.push(memory.alloc(16 + (i % 100)));
     if (live.length === 1000) for (const x of live.splice(0)) x.free();
   }
   for (const x of live) x.free();
-  return { n, before, after, seconds, allocGrowth: wasmHeapBytes() - allocBefore, ok: v.length === 3 * n };
+  return { n, before, after, seconds, allocGrowth: memory.byteLength - allocBefore, ok: v.length === 3 * n };
 }
 const heap = heapCheck();
 console.log(`\n=== heap growth: ${heap.n.toExponential(0).replace('+', '')} rotations of plain Float64Arrays through convert ` +

@@ -7,9 +7,7 @@ export type Vector3 = [number, number, number];
 /** Rows: m[row][col]; R v rotates column vectors v. */
 export type Matrix3 = [Vector3, Vector3, Vector3];
 export type NumberList = ArrayLike<number>;
-/** A flat input of a batch call: numbers, or a HeapArray read in place. */
 export type BatchInput = NumberList | HeapArray;
-/** An out of a batch call: written in place when a HeapArray. */
 export type BatchOut = Float64Array | HeapArray;
 /** A 3x3 nested array of rows, or 9 numbers in row-major order. */
 export type MatrixInput = ArrayLike<ArrayLike<number>> | NumberList;
@@ -401,30 +399,22 @@ export interface Frames {
 }
 export declare const frames: Frames;
 
-/**
- * `length` doubles in WASM memory (memory.alloc). `array` is a live view:
- * read it again after calls that may grow memory. Batch calls read and
- * write a HeapArray in place.
- */
+/** `length` doubles in WASM memory; `array` is live (read it again after memory grows). */
 export declare class HeapArray {
   private constructor();
   readonly length: number;
   readonly freed: boolean;
   readonly array: Float64Array;
-  /** Give the memory back now; a second free is a TypeError. */
   free(): void;
   toString(): string;
 }
 
 export interface Memory {
-  /** length doubles (0 to 2^28), not zeroed. */
   alloc(length: number): HeapArray;
-  /** The size of WASM memory in bytes. */
   readonly byteLength: number;
 }
 export declare const memory: Memory;
 
-/** The kinds of convert(); Euler angles as 'euler:' and a sequence such as 'euler:ZYX'. */
 export type RepresentationKind = 'quaternion' | 'matrix' | 'angleAxis' | 'rotationVector' | 'mrp' | 'rodrigues' | `euler:${string}`;
 export interface ConvertOptions {
   degrees?: boolean;

@@ -1,40 +1,24 @@
-// RotationArray: many rotations at once, over flat typed arrays.
+// Many rotations at once: HeapArray and memory (doubles in WASM memory),
+// RotationArray (N canonical quaternions in a HeapArray) and convert(), over
+// the core's flat kernels (src/core/batch.hpp). HeapArrays are read and
+// written in place; plain typed arrays go in chunks through the core's static
+// scratch buffer (one call per chunk; the heap never grows for them). Nothing
+// is computed here; this file moves numbers and words errors.
 //
-// The fast path next to the single-value Rotation. It holds N canonical unit
-// quaternions [w, x, y, z] in WASM memory (a HeapArray, below: freed with the
-// array, or at once by free()) and runs the same flat core kernels as
-// Rotation (src/core/batch.hpp) on them in place. Inputs and outputs that are
-// HeapArrays (or views on WASM memory) are read and written in place too;
-// plain typed arrays go in chunks through the core's static scratch buffer:
-// one call per chunk, so a call's cost is the copies plus the kernel, and
-// converting plain arrays of any length with convert() never grows the WASM
-// heap. Nothing is computed here; this file moves numbers and words errors.
-//
-// Errors: wrong type or shape (including lengths that do not fit together)
-// is a TypeError; a bad element a RangeError naming its index and values.
-// Constructors return nothing on error. A method writing into a caller's
-// `out` that can fail (apply, on a non-finite vector) may have written the
-// elements before the bad one; those from the bad one on are untouched.
+// Errors: wrong type or shape is a TypeError; a bad element a RangeError
+// naming its index and values. Constructors return nothing on error; a call
+// writing into `out` may have written the elements before the bad one.
 import { describe, parseSequence, readOptions } from './validate.mjs';
 
 const DEG = Math.PI / 180;
 
-// Handed over by index.mjs (connect below): the loaded core, status codes,
-// the error wording, and the package-internal ways into Rotation. Nothing of
-// this is reachable from outside the package.
+// From index.mjs (connect): the core, status codes, error wording, and the
+// package-internal ways into Rotation.
 let internal = null;
 
 /** @package Called once by index.mjs. */
 export function connect(parts) {
   internal = parts;
-}
-
-/**
- * @package For the benchmark and the tests (not exported by the package):
- * the WASM memory's size in bytes, to show that batches do not grow it.
- */
-export function wasmHeapBytes() {
-  return core('wasmHeapBytes').heap.buffer.byteLength;
 }
 
 const token = Symbol('rotcalc.RotationArray');
@@ -93,7 +77,7 @@ export class HeapArray {
     Object.preventExtensions(this);
   }
 
-  /** @package The address and length, or a TypeError for a freed one. */
+  /** @package { address, length }; a freed one is a TypeError. */
   static locate(where, name, h) {
     if (h.#freed) throw new TypeError(`${where}: ${name} is a HeapArray that was freed; alloc a new one`);
     return { address: h.#address, length: h.#length };
@@ -109,7 +93,6 @@ export class HeapArray {
     return this.#freed;
   }
 
-  /** A Float64Array on the doubles, valid until memory next grows (read it again then). */
   get array() {
     if (this.#freed) throw new TypeError('HeapArray.array: this HeapArray was freed; alloc a new one');
     const buffer = core('HeapArray.array').heap.buffer;
@@ -119,7 +102,6 @@ export class HeapArray {
     return this.#view;
   }
 
-  /** Give the memory back now. Freeing twice is a TypeError. */
   free() {
     if (!heapParts(this)) throw foreign('HeapArray.free', 'this', this);
     if (this.#freed) throw new TypeError('HeapArray.free: this HeapArray was already freed');
@@ -135,10 +117,9 @@ export class HeapArray {
 }
 
 function foreign(where, name, value) {
-  return new TypeError(`${where}: ${name} is not a HeapArray of this rotcalc module (make one with memory.alloc from its init()), got ${describe(value)}`);
+  return new TypeError(`${where}: ${name} is not a HeapArray of this rotcalc module, got ${describe(value)}`);
 }
 
-/** A new HeapArray of `length` doubles (not zeroed), or a RangeError when memory is exhausted. */
 function allocate(where, length) {
   const c = core(where);
   const address = c.module.heap_alloc(length);
@@ -148,9 +129,7 @@ function allocate(where, length) {
   return new HeapArray(heapToken, address, length);
 }
 
-/** The `memory` of init(): HeapArrays in WASM memory. */
 export const memory = Object.freeze({
-  /** A HeapArray of `length` doubles (its contents are not zeroed). */
   alloc(length) {
     const where = 'memory.alloc';
     if (!Number.isInteger(length) || length < 0 || length > MAX_DOUBLES) {
@@ -158,7 +137,6 @@ export const memory = Object.freeze({
     }
     return allocate(where, length);
   },
-  /** The size of WASM memory in bytes (it grows, never shrinks). */
   get byteLength() {
     return core('memory.byteLength').heap.buffer.byteLength;
   },
@@ -167,12 +145,10 @@ export const memory = Object.freeze({
 // ---------------------------------------------------------------- moving numbers
 
 /**
- * Run `call` over n elements, chunk by chunk through the scratch buffer.
- * operands: { data, width, output?, broadcast? } (copied) or
- * { address, width, broadcast? } (in WASM memory: used in place); a
- * broadcast operand is one element (width doubles) used for all n and
- * passed with stride 0.
- * call(addresses, count) returns a status (ok = 0) or nothing.
+ * Run `call(addresses, count)` (a status, 0 = ok, or nothing) over n
+ * elements, chunk by chunk. operands: { data, width, output?, broadcast? }
+ * (copied through the scratch buffer) or { address, width, broadcast? } (in
+ * place); a broadcast operand is one element, passed with stride 0.
  * Returns null, or { status, index } for the first bad element.
  */
 function run(c, n, operands, call) {
@@ -326,7 +302,7 @@ function noOverlap(where, input, inputWidth, target, outputWidth) {
   const a0 = input.address, a1 = a0 + input.length * 8;
   const b0 = target.address, b1 = b0 + target.length * 8;
   if (a1 <= b0 || b1 <= a0 || (a0 === b0 && a1 === b1 && inputWidth === outputWidth)) return;
-  throw new TypeError(`${where}: out overlaps the input in WASM memory; in place, out may only be the input itself (same numbers per element)`);
+  throw new TypeError(`${where}: out overlaps the input in WASM memory (in place, out may only be the input itself)`);
 }
 
 /** (options?, out?) or (out): a typed array or HeapArray where the options go is `out`. */
@@ -397,12 +373,10 @@ export class RotationArray {
     }
     this.#h = h;
     this.#n = h.length / 4;
-    // Frozen (no own properties, so this is all freezing does): one per
-    // array, unlike Rotation, where it cost a third of a single conversion.
+    // Frozen: it has no own properties.
     Object.preventExtensions(this);
   }
 
-  /** The address of the quaternions, or a TypeError once freed. */
   #address(where) {
     if (this.#h.freed) throw new TypeError(`${where}: this RotationArray was freed`);
     return HeapArray.locate(where, 'this', this.#h).address;
@@ -422,7 +396,7 @@ export class RotationArray {
     throw new TypeError(`${where}: ${name} must be a RotationArray or a Rotation, got ${describe(value)}`);
   }
 
-  /** A new array of n rotations written by run(): the quaternions as an in-place output. */
+  /** A new array of n rotations, written by fill(address). */
   static #make(where, n, fill) {
     const h = allocate(where, 4 * n);
     let done = false;
@@ -766,7 +740,7 @@ function checkTolerance(where, tolerance) {
 
 // ---------------------------------------------------------------- convert
 
-// The kinds of convert(), as src/core/batch.hpp's Kind: [code, numbers per element, name of one].
+// convert()'s kinds (Kind in src/core/batch.hpp): [code, width, name of one].
 const KINDS = {
   quaternion: [0, 4, 'quaternion'],
   matrix: [1, 9, 'matrix'],
@@ -778,7 +752,7 @@ const KINDS = {
 const EULER = 6;
 const CONVERT_DEFAULT = Object.freeze({ degrees: false, scalarFirst: true, tolerance: 1e-6, orthonormalize: false });
 
-/** A kind of convert() as { code (kind | axes << 4 | intrinsic << 10), width, what }. */
+/** { code: kind | axes << 4 | intrinsic << 10, width, what }. */
 function kindOf(where, name, kind) {
   if (typeof kind === 'string' && Object.hasOwn(KINDS, kind)) {
     const [code, width, what] = KINDS[kind];
@@ -817,7 +791,7 @@ export function convert(from, input, to, out, options) {
     (p, count) => c.convert(a.code, p[0], count, b.code, scalarFirst, scale, tolerance, orthonormalize, p[1]));
   if (bad) {
     if (bad.status === internal.Status.half_turn) {
-      throw new RangeError(`${where}: rotation ${bad.index} (input[${bad.index * a.width}..${bad.index * a.width + a.width - 1}]) is a half turn, which has no Rodrigues (Gibbs) vector (tan(angle/2) is infinite): ${describe(element(src.view(), bad.index, a.width))}`);
+      throw new RangeError(`${where}: rotation ${bad.index} (input[${bad.index * a.width}..${bad.index * a.width + a.width - 1}]) is a half turn, which has no Rodrigues vector: ${describe(element(src.view(), bad.index, a.width))}`);
     }
     throw elementError(where, 'input', a.what, src.view(), a.width, bad.index, bad.status,
       [c.errorDetail(0), c.errorDetail(1), tolerance]);

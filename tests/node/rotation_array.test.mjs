@@ -7,10 +7,9 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { init } from 'rotcalc';
-import { wasmHeapBytes } from '../../src/js/rotation_array.mjs';
 import { EPS, ALL_CONVENTIONS, assertClose, random } from './helpers.mjs';
 
-const { Rotation, RotationArray } = await init();
+const { Rotation, RotationArray, memory } = await init();
 
 const N = 257; // more than one element of everything, fewer than a chunk
 const next = random(6);
@@ -365,7 +364,7 @@ test('10^6-element round trips; freed arrays give their memory back for the next
     for (const rs of made) rs.free();
   };
   roundTrips();
-  const heap = wasmHeapBytes();
+  const heap = memory.byteLength;
   roundTrips();
-  assert.equal(wasmHeapBytes(), heap);
+  assert.equal(memory.byteLength, heap);
 });
