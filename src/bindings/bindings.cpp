@@ -192,11 +192,10 @@ int convert(int from, Address i, std::size_t n, int to, bool scalar_first, doubl
 }
 
 // Arrays the caller keeps in WASM memory (the facade's HeapArray and
-// RotationArray's quaternions): 16-byte aligned blocks of doubles.
-// 0 when memory cannot grow that far (the facade checks the length first).
+// RotationArray's quaternions), 8-byte aligned (WASM SIMD loads need no
+// more); 0 when memory cannot grow that far.
 Address heap_alloc(std::size_t doubles) {
-  const std::size_t bytes = ((doubles ? doubles : 1) * 8 + 15) & ~std::size_t{15};
-  return reinterpret_cast<Address>(std::aligned_alloc(16, bytes));
+  return reinterpret_cast<Address>(std::malloc((doubles ? doubles : 1) * 8));
 }
 void heap_free(Address a) { std::free(reinterpret_cast<void*>(a)); }
 }  // namespace

@@ -142,9 +142,68 @@ ROTCALC_KERNEL void to_quaternions(const double* q, std::size_t n, bool scalar_f
   }
 }
 
+#ifdef ROTCALC_SIMD_FN
+namespace {
+// matrix_from_quaternion for quaternions i and i + 1 in the lanes of f64x2
+// values, operation for operation as the scalar code (WASM has no fused
+// multiply-add, and division is correctly rounded in both), so each lane's
+// bits equal the scalar result's.
+// ((a + b) - (c + d)) / n2 and 2 u / n2, each + 0.0, as the scalar code.
+ROTCALC_SIMD_FN inline v128_t diagonal(v128_t a, v128_t b, v128_t c, v128_t d, v128_t n2) {
+  return wasm_f64x2_add(wasm_f64x2_div(wasm_f64x2_sub(wasm_f64x2_add(a, b), wasm_f64x2_add(c, d)), n2),
+                        wasm_f64x2_splat(0.0));
+}
+ROTCALC_SIMD_FN inline v128_t off_diagonal(v128_t u, v128_t n2) {
+  return wasm_f64x2_add(wasm_f64x2_div(wasm_f64x2_mul(wasm_f64x2_splat(2.0), u), n2),
+                        wasm_f64x2_splat(0.0));
+}
+ROTCALC_SIMD_FN void matrix_pair(const double* p, double* o) {
+  const v128_t a = wasm_v128_load(p), b = wasm_v128_load(p + 2), c = wasm_v128_load(p + 4),
+               d = wasm_v128_load(p + 6);  // [w0 x0] [y0 z0] [w1 x1] [y1 z1]
+  const v128_t w = wasm_i64x2_shuffle(a, c, 0, 2), x = wasm_i64x2_shuffle(a, c, 1, 3),
+               y = wasm_i64x2_shuffle(b, d, 0, 2), z = wasm_i64x2_shuffle(b, d, 1, 3);
+  const v128_t ww = wasm_f64x2_mul(w, w), xx = wasm_f64x2_mul(x, x), yy = wasm_f64x2_mul(y, y),
+               zz = wasm_f64x2_mul(z, z);
+  const v128_t xy = wasm_f64x2_mul(x, y), xz = wasm_f64x2_mul(x, z), yz = wasm_f64x2_mul(y, z);
+  const v128_t wx = wasm_f64x2_mul(w, x), wy = wasm_f64x2_mul(w, y), wz = wasm_f64x2_mul(w, z);
+  const v128_t n2 = wasm_f64x2_add(wasm_f64x2_add(ww, xx), wasm_f64x2_add(yy, zz));
+  const v128_t e0 = diagonal(ww, xx, yy, zz, n2), e1 = off_diagonal(wasm_f64x2_sub(xy, wz), n2),
+               e2 = off_diagonal(wasm_f64x2_add(xz, wy), n2), e3 = off_diagonal(wasm_f64x2_add(xy, wz), n2),
+               e4 = diagonal(ww, yy, xx, zz, n2), e5 = off_diagonal(wasm_f64x2_sub(yz, wx), n2),
+               e6 = off_diagonal(wasm_f64x2_sub(xz, wy), n2), e7 = off_diagonal(wasm_f64x2_add(yz, wx), n2),
+               e8 = diagonal(ww, zz, xx, yy, n2);
+  // Lane 0 is matrix i (o[0..8]), lane 1 matrix i + 1 (o[9..17]).
+  wasm_v128_store(o, wasm_i64x2_shuffle(e0, e1, 0, 2));
+  wasm_v128_store(o + 2, wasm_i64x2_shuffle(e2, e3, 0, 2));
+  wasm_v128_store(o + 4, wasm_i64x2_shuffle(e4, e5, 0, 2));
+  wasm_v128_store(o + 6, wasm_i64x2_shuffle(e6, e7, 0, 2));
+  wasm_v128_store(o + 8, wasm_i64x2_shuffle(e8, e0, 0, 3));
+  wasm_v128_store(o + 10, wasm_i64x2_shuffle(e1, e2, 1, 3));
+  wasm_v128_store(o + 12, wasm_i64x2_shuffle(e3, e4, 1, 3));
+  wasm_v128_store(o + 14, wasm_i64x2_shuffle(e5, e6, 1, 3));
+  wasm_v128_store(o + 16, wasm_i64x2_shuffle(e7, e8, 1, 3));
+}
+}  // namespace
+ROTCALC_SIMD_FN
+#endif
 ROTCALC_KERNEL void to_matrices(const double* q, std::size_t n, double* out) {
+#ifdef ROTCALC_SIMD_FN
+  // Two per step; an odd last one is paired with itself through a local
+  // copy, so that the kernel has one call site (the .wasm is embedded in
+  // the npm package, whose size has a budget).
+  alignas(16) double last[8], result[18];
+  for (std::size_t i = 0; i < n; i += 2) {
+    const bool odd = i + 1 == n;
+    if (odd)
+      for (int k = 0; k < 8; ++k) last[k] = q[4 * i + (k & 3)];
+    matrix_pair(odd ? last : q + 4 * i, odd ? result : out + 9 * i);
+    if (odd)
+      for (int k = 0; k < 9; ++k) out[9 * i + k] = result[k];
+  }
+#else
   for (std::size_t i = 0; i < n; ++i)
     Eigen::Map<RowMajor3>(out + 9 * i) = matrix_from_quaternion(load(q + 4 * i));
+#endif
 }
 
 ROTCALC_KERNEL void to_angle_axis(const double* q, std::size_t n, double scale, double* out) {

@@ -250,12 +250,10 @@ export declare class Rotation {
 }
 
 /**
- * Many rotations at once, held as N canonical unit quaternions in one
- * Float64Array; the fast path next to Rotation (same core, so element i
- * agrees exactly with the Rotation built from the same input). Immutable;
- * nothing to free. Inputs are flat: Float64Array (or a plain array or another
- * numeric typed array, converted); outputs are new Float64Arrays, or written
- * into `out` (a Float64Array of exactly the output's length) and returned.
+ * Many rotations, held as N canonical unit quaternions in WASM memory (free()
+ * or garbage collection gives it back); element i agrees exactly with the
+ * Rotation built from the same input. Inputs are flat (a HeapArray is read in
+ * place); outputs are new Float64Arrays, or written into `out` and returned.
  * Wrong type, shape or lengths that do not fit together: TypeError. A bad
  * element: RangeError naming its index and values; constructors then return
  * nothing, and apply() may have written the elements of `out` before it.

@@ -23,11 +23,9 @@ export function connect(parts) {
 
 const token = Symbol('rotcalc.RotationArray');
 
-// Scratch layout (doubles from the start of the buffer): [0, 32) holds the
-// mean's accumulator (sums and compensations) and result, then broadcast
+// Scratch (doubles): [0, 32) the mean's sums and result, then broadcast
 // operands, then one region per streamed operand. A chunk of CHUNK_DOUBLES
-// (256 KiB) in all stays in L2 while it is copied in, converted and copied
-// out; 2^12 to 2^17 doubles measured within 10% of each other.
+// (256 KiB) stays in L2; 2^12 to 2^17 measured within 10% of each other.
 const RESERVED = 32;
 const SUMS = 0;
 const MEAN = 24; // after the mean's 21 sums (mean_sums_size in src/core/batch.hpp)
@@ -124,7 +122,7 @@ function allocate(where, length) {
   const c = core(where);
   const address = c.module.heap_alloc(length);
   if (address === 0) {
-    throw new RangeError(`${where}: cannot allocate ${length} doubles (${(length * 8 / 2 ** 20).toFixed(1)} MiB): WASM memory is full (2 GiB at most); free() what you no longer need`);
+    throw new RangeError(`${where}: cannot allocate ${length} doubles: WASM memory is full (2 GiB at most)`);
   }
   return new HeapArray(heapToken, address, length);
 }
@@ -544,11 +542,7 @@ export class RotationArray {
       (c, q, n, o) => c.to_rotation_vectors(q, n, scale, o));
   }
 
-  /**
-   * 3 angles per rotation in the order of seq, in SciPy's ranges (see
-   * Rotation.toEuler). The gimbal-lock flags are not returned; use at(i).toEuler
-   * for one. Called as (seq, out), (seq, options) or (seq, options, out).
-   */
+  /** 3 angles per rotation in the order of seq, ranges as Rotation.toEuler (no gimbal-lock flags). */
   toEuler(seq, options, out) {
     const where = 'RotationArray.toEuler';
     const [{ degrees }, target] = optionsAndOut(where, options, out, { degrees: false });
@@ -572,12 +566,7 @@ export class RotationArray {
     return RotationArray.#make(where, this.#n, (o) => c.inverse(q, this.#n, o));
   }
 
-  /**
-   * Each orientation in other coordinate conventions, R' = P R Q^T, in one
-   * core pass: the arguments of Rotation.changeBasis, (from, to) or
-   * ({ world: [from, to], body: [from, to] }). Element i agrees exactly with
-   * at(i).changeBasis(...).
-   */
+  /** R' = P R Q^T for each, with Rotation.changeBasis's arguments, in one core pass. */
   changeBasis(from, to) {
     const where = 'RotationArray.changeBasis';
     const c = core(where);
@@ -592,12 +581,7 @@ export class RotationArray {
     });
   }
 
-  /**
-   * R_this[i] * R_other[i]: other is applied first, as in Rotation.multiply.
-   * other: a RotationArray of the same length, or a Rotation (or a
-   * RotationArray of length 1) used for every element; an array of length 1
-   * here is likewise used for every element of other.
-   */
+  /** R_this[i] R_other[i] (other first); either may have length 1 (or be a Rotation). */
   multiply(other) {
     const where = 'RotationArray.multiply';
     const c = core(where);
@@ -612,13 +596,9 @@ export class RotationArray {
   }
 
   /**
-   * Rotate vectors (3 numbers each). Broadcasting, as NumPy's and SciPy's:
-   *   3N numbers for N rotations: rotation i applied to vector i;
-   *   3 numbers (one vector): every rotation applied to it, 3N out;
-   *   an array of length 1: its rotation applied to every vector, 3M out.
-   * vectors and out may be Float64Arrays or HeapArrays; out may be `vectors`
-   * itself (in place). A non-finite entry is a RangeError naming it;
-   * elements of out before it may have been written.
+   * Rotated vectors (3 numbers each), broadcast as in NumPy: rotation i to
+   * vector i, every rotation to one vector, or one rotation to every vector.
+   * out may be `vectors` itself. A non-finite entry is a RangeError.
    */
   apply(vectors, out) {
     const where = 'RotationArray.apply';
@@ -649,12 +629,8 @@ export class RotationArray {
   }
 
   /**
-   * Spherical linear interpolation from this (t = 0) to other (t = 1) along
-   * the shorter arc, element by element: this[i] (this[i]^-1 other[i])^t.
-   * other: a RotationArray or a Rotation; t: a number, or one number per
-   * element. Each of this, other and t may have length 1 and is then used
-   * for every element (e.g. one pair at many t). Any finite t is allowed;
-   * outside [0, 1] the arc is extended.
+   * this[i] (this[i]^-1 other[i])^t along the shorter arc; this, other and t
+   * (a number or one per element) broadcast from length 1; any finite t.
    */
   slerp(other, t) {
     const where = 'RotationArray.slerp';
@@ -690,11 +666,8 @@ export class RotationArray {
   }
 
   /**
-   * The chordal L2 mean, as a Rotation: the R minimising
-   * sum_i w_i ||R_i - R||_F^2 (the top eigenvector of sum_i w_i q_i q_i^T).
-   * weights: one finite number >= 0 per rotation (default all 1), not all 0.
-   * When the minimiser is not unique (e.g. two rotations a half turn apart,
-   * equal weights) one of them is returned.
+   * The chordal L2 mean as a Rotation: the top eigenvector of
+   * sum_i w_i q_i q_i^T; weights finite, >= 0, not all 0 (default all 1).
    */
   mean(weights) {
     const where = 'RotationArray.mean';
