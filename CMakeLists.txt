@@ -77,10 +77,10 @@ target_compile_definitions(rotcalc_core PUBLIC EIGEN_NO_MALLOC_IN_FIXED_SIZE=1)
 if(NOT MSVC)
   target_compile_options(rotcalc_core PRIVATE -Wall -Wextra -Wpedantic)
 endif()
-# WASM SIMD for the hand-written f64x2 kernels of batch.cpp (one rotation
-# applied to many vectors, two per step), enabled per function there.
+# WASM SIMD for the hand-written f64x2 kernels of batch.cpp (apply and
+# quaternion -> matrix, two per step), enabled per function there.
 # ROTCALC_SIMD=OFF builds the scalar kernels alone (same results, bit for
-# bit) for engines without WASM SIMD.
+# bit: scripts/simd-check) for engines without WASM SIMD.
 if(EMSCRIPTEN)
   option(ROTCALC_SIMD "Build batch.cpp's hand-written WASM SIMD kernels" ON)
   if(ROTCALC_SIMD)
@@ -101,6 +101,9 @@ if(EMSCRIPTEN)
     -sEXPORTED_RUNTIME_METHODS=HEAPF64
     -sINCOMING_MODULE_JS_API=[])
 
+  # Where the module goes: dist/ (the package's), or elsewhere for a second
+  # build such as scripts/simd-check's scalar one.
+  set(ROTCALC_DIST_DIR ${PROJECT_SOURCE_DIR}/dist CACHE PATH "Output directory of rotcalc_wasm.mjs")
   add_executable(rotcalc_wasm src/bindings/bindings.cpp)
   target_link_libraries(rotcalc_wasm PRIVATE rotcalc_core)
   # SINGLE_FILE embeds the wasm so Node, browsers and bundlers all find it
@@ -108,7 +111,7 @@ if(EMSCRIPTEN)
   target_link_options(rotcalc_wasm PRIVATE ${ROTCALC_WASM_LINK_OPTIONS} -sSINGLE_FILE=1)
   set_target_properties(rotcalc_wasm PROPERTIES
     SUFFIX ".mjs"
-    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/dist)
+    RUNTIME_OUTPUT_DIRECTORY ${ROTCALC_DIST_DIR})
 
   # The calculator page's copy of the same module, without SINGLE_FILE:
   # dist/web/rotcalc_wasm.mjs + .wasm. scripts/build-page.mjs bundles the
