@@ -241,6 +241,9 @@ test('a freed HeapArray or RotationArray, a second free and a foreign handle are
     throwsWith(() => memory.alloc(bad), RangeError, /memory\.alloc: length must be a whole number of doubles from 0 to 2\^28/);
   }
   assert.equal(memory.alloc(0).length, 0);
+  // 2^28 doubles (2 GiB) on top of what is allocated exceeds WASM's 2 GiB.
+  throwsWith(() => memory.alloc(2 ** 28), RangeError, /memory\.alloc: cannot allocate 268435456 doubles: WASM memory is full \(2 GiB at most\)/);
+  memory.alloc(8).free(); // and memory still works
 });
 
 test('convert: a bad element mid-chunk is named by index and value; out is untouched from it on', () => {
