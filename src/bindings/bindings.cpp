@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <vector>
+#include <cstdlib>
 
 #include "core/batch.hpp"
 #include "core/explain.hpp"
@@ -188,6 +189,32 @@ Address workspace_address(std::size_t doubles) {
   return reinterpret_cast<Address>(workspace.data());
 }
 #endif
+// A representation in one int: kind | axis0 << 4 | axis1 << 6 | axis2 << 8 |
+// intrinsic << 10 (the axes and order matter for Euler angles only).
+rotcalc::Representation representation(int code) {
+  rotcalc::Representation r;
+  r.kind = static_cast<rotcalc::Kind>(code & 15);
+  r.seq = sequence((code >> 4) & 3, (code >> 6) & 3, (code >> 8) & 3, (code >> 10) & 1);
+  return r;
+}
+int convert(int from, Address i, std::size_t n, int to, bool scalar_first, double scale,
+            double tolerance, bool orthonormalize, Address o) {
+  rotcalc::ConvertOptions options;
+  options.scalar_first = scalar_first;
+  options.scale = scale;
+  options.tolerance = tolerance;
+  options.orthonormalize = orthonormalize;
+  return report(
+      rotcalc::convert(representation(from), in(i), n, representation(to), options, out(o)));
+}
+
+// Arrays the caller keeps in WASM memory (the facade's HeapArray and
+// RotationArray's quaternions), 8-byte aligned (WASM SIMD loads need no
+// more); 0 when memory cannot grow that far.
+Address heap_alloc(std::size_t doubles) {
+  return reinterpret_cast<Address>(std::malloc((doubles ? doubles : 1) * 8));
+}
+void heap_free(Address a) { std::free(reinterpret_cast<void*>(a)); }
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(rotcalc) {
@@ -241,6 +268,9 @@ EMSCRIPTEN_BINDINGS(rotcalc) {
   function("apply_checked", &apply_checked);
   function("basis_between", &basis_between);
   function("change_basis", &change_basis);
+  function("convert", &convert);
+  function("heap_alloc", &heap_alloc);
+  function("heap_free", &heap_free);
 
 #if ROTCALC_KEYFRAMES
   function("workspace_address", &workspace_address);
