@@ -19,9 +19,10 @@ const S = Math.SQRT1_2;
 // and typed matrices made it 103 KB, the coordinate conventions 105.5 KB on
 // their own; 128 KB packed left room for them together. Keyframe
 // interpolation (Slerp, RotationSpline: 12 KB of .wasm, 2 KB of JS) made it
-// 132.9 KB. Shipping the .wasm beside the module instead of as base64 would
-// free about 15 KB.
-const MAX_PACKED = 136 * 1024;
+// 132.9 KB, heap arrays and convert (with SIMD q -> R) 139.0 KB. Shipping
+// the .wasm beside the module instead of as base64 would free about 15 KB
+// (but needs a loader that Node, browsers and bundlers all resolve).
+const MAX_PACKED = 144 * 1024;
 const MAX_UNPACKED = 400 * 1024;
 
 function run(file, cwd = project.app) {
