@@ -60,6 +60,31 @@ const js = await esbuild.build({
   plugins: [pageCore],
   logLevel: 'warning',
 });
+// The file converter's Web Worker (web/file/worker.mjs): a file of its own,
+// dist/page/file-worker.js, loaded only when the page's "Convert a file" area
+// is opened, so the page's first paint and size do not carry it. It runs the
+// page's compiled WebAssembly.Module, handed over by message: its facade's
+// import of dist/rotcalc_wasm.mjs resolves to web/file/worker-wasm.mjs.
+const workerCore = {
+  name: 'rotcalc-worker-core',
+  setup(build) {
+    build.onResolve({ filter: /\/dist\/rotcalc_wasm\.mjs$/ }, () => ({ path: join(root, 'web', 'file', 'worker-wasm.mjs') }));
+  },
+};
+const worker = await esbuild.build({
+  absWorkingDir: root,
+  entryPoints: ['web/file/worker.mjs'],
+  bundle: true,
+  write: false,
+  format: 'iife',
+  define: { 'import.meta.url': 'location.href' },
+  platform: 'browser',
+  target: 'es2022',
+  minify: true,
+  legalComments: 'none',
+  plugins: [workerCore],
+  logLevel: 'warning',
+});
 const css = await esbuild.transform(readFileSync(join(root, 'web', 'style.css'), 'utf8'), { loader: 'css', minify: true });
 
 const script = js.outputFiles[0].text.trim();
@@ -110,6 +135,8 @@ const csp = [
   "default-src 'none'",
   `script-src ${sha256(script)} 'wasm-unsafe-eval'`,
   `style-src ${sha256(style)}`,
+  // The file converter's worker, a file next to the page (dist/page/file-worker.js).
+  "worker-src 'self'",
   'img-src data:',
   "base-uri 'none'",
   "form-action 'none'",
@@ -123,6 +150,9 @@ html = html.replace(CHARSET, (m) => `${m}\n<meta http-equiv="Content-Security-Po
 
 mkdirSync(out, { recursive: true });
 writeFileSync(join(out, 'index.html'), html);
+const workerScript = worker.outputFiles[0].text;
+writeFileSync(join(out, 'file-worker.js'), workerScript);
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
 console.log(`build-page: dist/page/index.html (${kb(Buffer.byteLength(html))}, ${kb(gzipSync(html, { level: 9 }).length)} gzip; ` +
-  `script ${kb(Buffer.byteLength(script))}, wasm ${kb(wasm.length)} as base64 of gzip, style ${kb(Buffer.byteLength(style))})`);
+  `script ${kb(Buffer.byteLength(script))}, wasm ${kb(wasm.length)} as base64 of gzip, style ${kb(Buffer.byteLength(style))}); ` +
+  `dist/page/file-worker.js (${kb(Buffer.byteLength(workerScript))}, ${kb(gzipSync(workerScript, { level: 9 }).length)} gzip, loaded when the file area opens)`);

@@ -1,6 +1,7 @@
 // A small static server for the calculator: `/` redirects to /web/, and
 // /web/ is the page as built (dist/page/, see scripts/build-page.mjs: one
-// HTML file with its style, script and WASM inside). Nothing else is served.
+// HTML file with its style, script and WASM inside, and the file converter's
+// worker, file-worker.js). Nothing else is served.
 // Used by ./scripts/serve, the browser tests and scripts/page-budget.
 import http from 'node:http';
 import { existsSync } from 'node:fs';
@@ -34,6 +35,13 @@ export function pagePolicy(html) {
   return `${m ? m[1] : "default-src 'none'"}; frame-ancestors 'none'`;
 }
 
+/**
+ * The file converter's worker (dist/page/file-worker.js) runs under its own
+ * policy, the one its response carries: nothing to fetch, connect or
+ * import; WebAssembly allowed (it instantiates the page's compiled module).
+ */
+export const WORKER_POLICY = "default-src 'none'; script-src 'wasm-unsafe-eval'";
+
 export function startServer({ port = 8000, host = '127.0.0.1' } = {}) {
   const server = http.createServer(async (req, res) => {
     try {
@@ -53,6 +61,7 @@ export function startServer({ port = 8000, host = '127.0.0.1' } = {}) {
         'cache-control': 'no-cache',
         ...SECURITY_HEADERS,
         ...(extname(file) === '.html' ? { 'content-security-policy': pagePolicy(body) } : {}),
+        ...(extname(file) === '.js' ? { 'content-security-policy': WORKER_POLICY } : {}),
       });
       res.end(body);
     } catch (e) {

@@ -8,6 +8,7 @@ import { decodeHash, encodeHash, KINDS } from './hash.mjs';
 import { startAnnouncer } from './announce.mjs';
 import { afterFirstPaint } from './paint.mjs';
 import { roving } from './roving.mjs';
+import { setupFileArea } from './file/panel.mjs';
 
 const SEQUENCES = ['zyx', 'xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'xyx', 'xzx', 'yxy', 'yzy', 'zxz', 'zyz'];
 const ANGLED = new Set(['angleAxis', 'rotationVector', 'euler']);
@@ -37,7 +38,7 @@ const state = {
   source: 'euler', // the panel it came from
   input: null, // the numbers of the source panel, as typed (or at full precision)
   units: 'deg', order: 'wxyz', digits: '6', seq: 'ZYX', theme: 'auto', tol: 'typed',
-  view: 'main', explain: '0', t: 0.5, cam: [30, 20], ff: 'ros', ft: 'ned',
+  view: 'main', explain: '0', file: '0', t: 0.5, cam: [30, 20], ff: 'ros', ft: 'ned',
   a: '90°, 0, 0, 1', ak: 'angleAxis', b: '90°, 1, 0, 0', bk: 'angleAxis', v: '1, 0, 0', from: '1, 0, 0', to: '0, 1, 0',
 };
 let previousDigits = '6';
@@ -767,7 +768,7 @@ function applyHash(hash) {
   const { settings, problems } = decodeHash(hash);
   const problemList = $('#link-problems');
   problemList.replaceChildren(...problems.map((p) => el('li', {}, `From the link: ${p}.`)));
-  for (const key of ['units', 'order', 'digits', 'seq', 'theme', 'tol', 'view', 'explain', 'a', 'ak', 'b', 'bk', 'v', 'from', 'to', 't', 'cam', 'ff', 'ft']) {
+  for (const key of ['units', 'order', 'digits', 'seq', 'theme', 'tol', 'view', 'explain', 'file', 'a', 'ak', 'b', 'bk', 'v', 'from', 'to', 't', 'cam', 'ff', 'ft']) {
     if (key in settings) state[key] = settings[key];
   }
   if (state.digits !== 'full') previousDigits = state.digits;
@@ -793,6 +794,7 @@ function loadFromHash() {
   const filled = applyHash(location.hash);
   labelAll();
   $('#explain').open = state.explain === '1';
+  $('#file-card').open = state.file === '1';
   view?.setCamera(state.cam[0], state.cam[1]);
   render({ keepSource: filled });
   ops?.reset();
@@ -1007,6 +1009,14 @@ async function main() {
       }))],
   });
   ops.reset();
+  $('#file-card').open = state.file === '1';
+  setupFileArea({
+    frames,
+    onToggle: (open) => {
+      state.file = open ? '1' : '0';
+      scheduleHash();
+    },
+  });
   startAnnouncer();
   $('#status').textContent = 'Ready. Edit any panel: the others follow.';
   document.body.dataset.ready = 'true';

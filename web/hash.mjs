@@ -25,6 +25,7 @@ const ENUMS = {
   view: ['main', 'slerp'],
   tol: ['typed', '1e-9', '1e-6', '1e-4', '1e-3', '1e-2'],
   explain: ['0', '1'],
+  file: ['0', '1'], // the "Convert a file" area open
   ff: ['ros', 'ned', 'enu', 'opencv', 'opengl', 'unity', 'unreal', 'blender'],
   ft: ['ros', 'ned', 'enu', 'opencv', 'opengl', 'unity', 'unreal', 'blender'],
 };
@@ -107,6 +108,7 @@ export function encodeHash(s) {
   p.set('src', s.src);
   p.set('in', s.in.map((x) => (x === 0 ? '0' : String(x))).join(','));
   for (const key of ['units', 'order', 'digits', 'seq', 'theme', 'tol', 'view', 'explain']) p.set(key, String(s[key]));
+  if (s.file === '1') p.set('file', '1'); // only when open: older links stay as they were
   for (const key of ['ff', 'ft']) if (s[key] !== undefined) p.set(key, s[key]); // the coordinate conventions
   for (const key of ['a', 'ak', 'b', 'bk', 'v', 'from', 'to']) if (s[key] !== undefined && s[key] !== '') p.set(key, s[key]);
   p.set('t', String(s.t));

@@ -43,6 +43,15 @@ async function wasmBytes() {
 }
 
 let loading = null;
+let compiled = null;
+
+/**
+ * The compiled WebAssembly.Module once the core has started (else null): the
+ * file converter's worker instantiates this same module (web/file/worker-wasm.mjs).
+ */
+export function compiledModule() {
+  return compiled;
+}
 
 /**
  * The facade's factory (as dist/rotcalc_wasm.mjs's default export: a
@@ -67,10 +76,14 @@ export default async function createRotcalcModule(options = {}) {
           fail(error);
         } else {
           // A browser that refuses to compile on the main thread: the asynchronous way.
-          WebAssembly.instantiate(bytes, imports).then((result) => receive(result.instance, result.module), fail);
+          WebAssembly.instantiate(bytes, imports).then((result) => {
+            compiled = result.module;
+            receive(result.instance, result.module);
+          }, fail);
         }
         return {};
       }
+      compiled = module;
       try {
         receive(new WebAssembly.Instance(module, imports), module);
       } catch (error) {
