@@ -189,7 +189,7 @@ function checkOptions(o) {
   if (!Array.isArray(output.kinds) || output.kinds.length === 0) throw new FileError('choose at least one output kind');
   for (const k of output.kinds) if (!OUTPUT_KINDS.includes(k)) throw new FileError(`output kind ${quoted(String(k))}: use ${OUTPUT_KINDS.join(', ')}`);
   if (!['csv', 'npy', 'json'].includes(output.format)) throw new FileError(`output format ${quoted(String(output.format))}: use csv, npy or json`);
-  const p = output.precision;
+  const p = output.precision ?? 0;
   if (!(p === 0 || p === 'full' || p === null || (Number.isInteger(p) && p >= 1 && p <= 17))) throw new FileError(`precision must be 1 to 17 significant digits or full, got ${quoted(String(p))}`);
   output.precision = p || 'full';
   return { input, output, frames: o.frames ?? null, skipBad: Boolean(o.skipBad) };
@@ -253,6 +253,7 @@ export function createConverter(lib, options = {}) {
     try {
       lib.frames.change(opt.frames.from, opt.frames.to); // checked before any row is read
     } catch (e) {
+      if (!(e instanceof RangeError || e instanceof TypeError)) throw e;
       throw new FileError(`coordinate conventions: ${e.message}`);
     }
   }
@@ -322,6 +323,7 @@ export function createConverter(lib, options = {}) {
     stats.outputColumns = outNames;
     preview.before.columns = names ? names.map(String) : Array.from({ length: count }, (_, c) => `column ${c + 1}`);
     preview.after.columns = outNames;
+    if (output.format === 'csv' && names) parts.push(encoder.encode(`${outNames.map(csvCell).join(',')}\n`));
     return p;
   }
 
@@ -578,11 +580,6 @@ export function createConverter(lib, options = {}) {
     return keysCache;
   }
 
-  function headerText() {
-    if (output.format === 'csv' && plan.names) return `${stats.outputColumns.map(csvCell).join(',')}\n`;
-    return '';
-  }
-
   // ---- readers
 
   /** Delimited text, line by line. */
@@ -623,7 +620,6 @@ export function createConverter(lib, options = {}) {
           names = cells.map(unquote);
           stats.header = names;
           plan = makePlan(names, names.length);
-          parts.push(encoder.encode(headerText()));
           return;
         }
         plan = makePlan(null, cells.length);

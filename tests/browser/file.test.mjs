@@ -1,0 +1,236 @@
+// The page's "Convert a file" area with real files on its file input (made
+// here: CSV with a header and time stamps, .npy from a small writer, JSON),
+// converted by the worker and downloaded; every row of the download checked
+// against the single-value Rotation API. A 10^5-row file: the progress bar
+// moves and the calculator answers a keystroke while the worker runs; cancel
+// mid-way; a bad row far in, in both modes; empty and binary files. The worker
+// is not fetched until the area opens.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdirSync, readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { join } from 'node:path';
+import { init } from 'rotcalc';
+import { openBrowser, watch } from './browser.mjs';
+
+const root = fileURLToPath(new URL('../..', import.meta.url));
+const SHOTS = join(root, 'build', 'screenshots');
+const { Rotation } = await init();
+
+let env;
+const problems = [];
+before(async () => { env = await openBrowser(); });
+after(async () => { await env?.close(); });
+
+async function open({ hash = '#file=1', viewport = { width: 1366, height: 900 }, theme = 'light' } = {}) {
+  const context = await env.browser.newContext({ viewport, colorScheme: theme, acceptDownloads: true });
+  const page = watch(await context.newPage(), problems);
+  const requests = [];
+  page.on('request', (r) => requests.push(r.url()));
+  await page.goto(`${env.url}web/${hash}`);
+  await page.waitForSelector('body[data-ready="true"]');
+  return { context, page, requests };
+}
+
+/** Put a file on the input (the conversion starts) and wait for the download link or the error. */
+async function convert(page, name, buffer, mimeType = 'application/octet-stream') {
+  await page.setInputFiles('#file-input', { name, mimeType, buffer });
+  await page.waitForFunction(() => !document.querySelector('#file-download').hidden || document.querySelector('#file-error').textContent !== '', null, { timeout: 60000 });
+}
+
+async function download(page) {
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#file-download')]);
+  return { name: dl.suggestedFilename(), bytes: readFileSync(await dl.path()) };
+}
+
+function npy(values, shape) {
+  let dict = `{'descr': '<f8', 'fortran_order': False, 'shape': (${shape.join(', ')}), }`;
+  dict += ' '.repeat((64 - ((10 + dict.length + 1) % 64)) % 64) + '\n';
+  const data = new Float64Array(values);
+  return Buffer.concat([Buffer.from([0x93, 0x4e, 0x55, 0x4d, 0x50, 0x59, 1, 0, dict.length & 255, dict.length >> 8]), Buffer.from(dict, 'latin1'), Buffer.from(data.buffer)]);
+}
+
+function readNpy(bytes) {
+  assert.equal(bytes.subarray(1, 6).toString('latin1'), 'NUMPY');
+  const len = bytes.readUInt16LE(8);
+  const header = bytes.subarray(10, 10 + len).toString('latin1');
+  const shape = /'shape': \(([^)]*)\)/.exec(header)[1].split(',').map((s) => s.trim()).filter(Boolean).map(Number);
+  const body = bytes.subarray(10 + len);
+  return { shape, data: new Float64Array(body.buffer.slice(body.byteOffset, body.byteOffset + body.length)) };
+}
+
+/** Deterministic quaternions, varied in length and sign. */
+function quats(n, seed = 1) {
+  let s = seed;
+  const next = () => ((s = (s * 48271) % 2147483647) / 2147483647) * 2 - 1;
+  return Array.from({ length: n }, () => [next(), next(), next(), next()]);
+}
+
+test('the worker is fetched only when the area opens; the link opens it', async () => {
+  const { context, page, requests } = await open({ hash: '' });
+  assert.equal(await page.locator('#file-card').evaluate((d) => d.open), false);
+  await page.waitForTimeout(300);
+  assert.deepEqual(requests.filter((u) => /file-worker/.test(u)), []);
+  await page.locator('#file-card summary').click();
+  await page.waitForTimeout(300);
+  assert.equal(requests.filter((u) => /file-worker\.js$/.test(u)).length, 1);
+  await page.waitForFunction(() => /(^#|&)file=1(&|$)/.test(location.hash));
+  await context.close();
+});
+
+test('CSV with a header and time stamps: the download checked row by row; screenshots', async () => {
+  const { context, page } = await open();
+  const q = quats(25);
+  const text = `# a comment line\ntime,px,py,pz,qx,qy,qz,qw\n${q.map((v, i) => `${(i / 10).toFixed(1)},1,2,3,${v[1]},${v[2]},${v[3]},${v[0]}`).join('\n')}\n`;
+  for (const kind of ['quat', 'euler']) await page.locator(`input[name="file-out-kind"][value="${kind}"]`).check();
+  await page.locator('#file-out-deg').check();
+  await convert(page, 'trajectory.csv', Buffer.from(text), 'text/csv');
+  assert.equal(await page.textContent('#file-error'), '');
+  assert.match(await page.textContent('#file-status'), /^Converted 25 rows \(CSV; quaternion \[w, x, y, z\] from columns qw, qx, qy, qz\)\.$/);
+  const { name, bytes } = await download(page);
+  assert.equal(name, 'trajectory-converted.csv');
+  const lines = bytes.toString('utf8').trim().split('\n');
+  assert.equal(lines[0], 'time,px,py,pz,qw,qx,qy,qz,r00,r01,r02,r10,r11,r12,r20,r21,r22,ZYX_1,ZYX_2,ZYX_3');
+  assert.equal(lines.length, 26);
+  lines.slice(1).forEach((line, i) => {
+    const cells = line.split(',');
+    assert.deepEqual(cells.slice(0, 4), [(i / 10).toFixed(1), '1', '2', '3']);
+    const r = Rotation.fromQuaternion(q[i]);
+    assert.deepEqual(cells.slice(4).map(Number), [...r.toQuaternion(), ...r.toMatrix().flat(), ...r.toEuler('ZYX', { degrees: true }).angles], `row ${i + 1}`);
+  });
+  // The preview: the first rows before and after.
+  assert.equal(await page.locator('#file-before tbody tr').count(), 5);
+  assert.equal(await page.locator('#file-after thead th').count(), 20);
+  assert.equal(await page.locator('#file-after tbody tr').first().locator('td').first().textContent(), '0.0');
+  mkdirSync(SHOTS, { recursive: true });
+  await page.locator('#file-card').screenshot({ path: join(SHOTS, 'file-desktop.png') });
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.locator('#file-card').screenshot({ path: join(SHOTS, 'file-phone.png') });
+  assert.ok(await page.evaluate(() => document.documentElement.scrollWidth <= 390), 'never wider than the phone');
+  await context.close();
+});
+
+test('.npy in (float64, shape (N, 4)), .npy out: read back row by row', async () => {
+  const { context, page } = await open();
+  const q = quats(40, 7);
+  await page.selectOption('#file-format', 'npy');
+  await page.locator('input[name="file-out-kind"][value="rotvec"]').check();
+  await convert(page, 'poses.npy', npy(q.flat(), [40, 4]));
+  assert.equal(await page.textContent('#file-error'), '');
+  const { name, bytes } = await download(page);
+  assert.equal(name, 'poses-converted.npy');
+  const { shape, data } = readNpy(bytes);
+  assert.deepEqual(shape, [40, 12]);
+  q.forEach((v, i) => {
+    const r = Rotation.fromQuaternion(v);
+    assert.deepEqual(Array.from(data.subarray(12 * i, 12 * i + 12)), [...r.toMatrix().flat(), ...r.toRotationVector()], `row ${i}`);
+  });
+  await context.close();
+});
+
+test('JSON objects in and out, with a coordinate-convention change and 6 digits', async () => {
+  const { context, page } = await open();
+  const q = quats(12, 3);
+  const objects = q.map((v, i) => ({ t: i, q: v, tag: `n${i}` }));
+  await page.selectOption('#file-format', 'json');
+  await page.locator('input[name="file-out-kind"][value="matrix"]').uncheck();
+  await page.locator('input[name="file-out-kind"][value="quat"]').check();
+  await page.selectOption('#file-digits', '6');
+  await page.selectOption('#file-frame-from', 'ros');
+  await page.selectOption('#file-frame-to', 'ned');
+  await convert(page, 'export.json', Buffer.from(JSON.stringify(objects)), 'application/json');
+  assert.equal(await page.textContent('#file-error'), '');
+  const got = JSON.parse((await download(page)).bytes.toString('utf8'));
+  got.forEach((o, i) => {
+    const expected = Rotation.fromQuaternion(q[i]).changeBasis('ros', 'ned').toQuaternion().map((x) => Number(x.toPrecision(6)));
+    assert.deepEqual(o, { t: i, quaternion: expected.map((x) => (Object.is(x, -0) ? 0 : x)), tag: `n${i}` });
+  });
+  await context.close();
+});
+
+test('10^5 rows: the progress bar moves and a keystroke in a panel is answered while the worker runs; cancel mid-way', async () => {
+  const { context, page } = await open();
+  const n = 100000;
+  const qs = quats(n, 11);
+  const text = `t,qw,qx,qy,qz\n${qs.map((v, i) => `${i},${v.join(',')}`).join('\n')}\n`;
+  for (const kind of ['quat', 'rotvec', 'euler']) await page.locator(`input[name="file-out-kind"][value="${kind}"]`).check();
+  await page.evaluate(() => {
+    window.__progress = [];
+    window.__timer = setInterval(() => window.__progress.push(document.querySelector('#file-progress').value), 15);
+  });
+  await page.setInputFiles('#file-input', { name: 'big.csv', mimeType: 'text/csv', buffer: Buffer.from(text) });
+  await page.waitForFunction(() => document.querySelector('#file-rate').textContent !== '', null, { timeout: 60000 });
+  // The calculator, while the worker converts: a quarter turn about z typed into the quaternion panel.
+  const q = (k) => page.locator(`#panel-quaternion input[data-field="q${k}"]`);
+  await q(0).fill('0.7071068');
+  await q(1).fill('0');
+  await q(2).fill('0');
+  await q(3).fill('0.707106');
+  const t0 = Date.now();
+  await q(3).press('8'); // the keystroke that makes it a quarter turn about z
+  await page.waitForFunction(() => document.querySelector('#panel-matrix input[data-field="m01"]').value === '-1');
+  const answered = Date.now() - t0;
+  assert.equal(await page.locator('#file-cancel').isVisible(), true, 'the worker was still running when the panels answered');
+  assert.ok(answered < 2000, `answered in ${answered} ms`);
+  await page.waitForSelector('#file-download:not([hidden])', { timeout: 120000 });
+  const values = await page.evaluate(() => { clearInterval(window.__timer); return window.__progress; });
+  const between = [...new Set(values.filter((v) => v > 0 && v < 1))];
+  assert.ok(between.length >= 2, `the bar showed ${between.length} values between 0 and 1`);
+  assert.match(await page.textContent('#file-status'), /^Converted 100,000 rows/);
+  assert.match(await page.textContent('#file-rate'), /^100,000 rows in \d+\.\d\d s, [\d,]+ rows\/s$/);
+  const lines = (await download(page)).bytes.toString('utf8').trim().split('\n');
+  assert.equal(lines.length, n + 1);
+  for (const i of [0, 8191, 8192, 54321, n - 1]) {
+    const cells = lines[i + 1].split(',').map(Number);
+    const r = Rotation.fromQuaternion(qs[i]);
+    assert.deepEqual(cells, [i, ...r.toQuaternion(), ...r.toMatrix().flat(), ...r.toRotationVector(), ...r.toEuler('ZYX').angles], `row ${i}`);
+  }
+
+  // Cancel mid-way: nothing to download, the count so far said; the next file converts.
+  await page.setInputFiles('#file-input', { name: 'big2.csv', mimeType: 'text/csv', buffer: Buffer.from(text) });
+  await page.waitForFunction(() => /rows/.test(document.querySelector('#file-rate').textContent), null, { timeout: 60000 });
+  await page.click('#file-cancel');
+  const status = await page.textContent('#file-status');
+  const m = /^Cancelled after ([\d,]+) rows; nothing was written\.$/.exec(status);
+  assert.ok(m, status);
+  assert.ok(Number(m[1].replace(/,/g, '')) < n);
+  assert.equal(await page.locator('#file-download').isHidden(), true);
+  assert.equal(await page.locator('#file-cancel').isHidden(), true);
+  await page.waitForTimeout(300);
+  assert.match(await page.textContent('#file-status'), /^Cancelled/, 'no late message from the stopped worker');
+  await convert(page, 'small.csv', Buffer.from('qw,qx,qy,qz\n1,0,0,0\n'), 'text/csv');
+  assert.match(await page.textContent('#file-status'), /^Converted 1 rows?/);
+  await context.close();
+});
+
+test('a bad row at line 50 000: stop names it; skip bad rows lists it and converts the rest', async () => {
+  const { context, page } = await open();
+  const n = 60000;
+  const rows = Array.from({ length: n }, (_, i) => `${i},1,${i % 3},0,0`);
+  rows[50000 - 2] = '49998,0,0,0,0'; // line 50 000 (the header is line 1)
+  const text = `t,qw,qx,qy,qz\n${rows.join('\n')}\n`;
+  await convert(page, 'log.csv', Buffer.from(text), 'text/csv');
+  assert.equal(await page.textContent('#file-error'), 'log.csv: line 50000: q has zero length and names no rotation: [0, 0, 0, 0]: "49998,0,0,0,0"');
+  assert.equal(await page.locator('#file-download').isHidden(), true);
+
+  await page.locator('#file-skip').check();
+  await page.click('#file-convert');
+  await page.waitForSelector('#file-download:not([hidden])', { timeout: 60000 });
+  assert.match(await page.textContent('#file-status'), /^Converted 59,999 rows \(.*\)\. 1 bad row was skipped\.$/);
+  assert.deepEqual(await page.locator('#file-bad li').allTextContents(), ['line 50000 skipped: q has zero length and names no rotation: [0, 0, 0, 0]: 49998,0,0,0,0']);
+  const lines = (await download(page)).bytes.toString('utf8').trim().split('\n');
+  assert.equal(lines.length, n); // the header and n - 1 rows
+  assert.equal(lines[49999].split(',')[0], '49999', 'the row after the bad one follows the one before it');
+  assert.doesNotMatch(lines.join('\n'), /NaN/);
+  await context.close();
+});
+
+test('an empty file and a binary file get clear messages', async () => {
+  const { context, page } = await open();
+  await convert(page, 'empty.csv', Buffer.alloc(0), 'text/csv');
+  assert.equal(await page.textContent('#file-error'), 'empty.csv: the file is empty (0 bytes): nothing to convert');
+  await convert(page, 'photo.png', Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13, 0x49, 0x48, 0x44, 0x52, ...Array(600).fill(7)]), 'image/png');
+  assert.equal(await page.textContent('#file-error'), 'photo.png: this is a binary file (byte 0x1a at offset 6), not text (CSV, TSV, whitespace), NumPy .npy or JSON');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
