@@ -55,6 +55,27 @@ for (const [size, viewport] of Object.entries(SIZES)) {
   }
 }
 
+for (const [size, viewport] of Object.entries(SIZES)) {
+  for (const theme of ['light', 'dark']) {
+    test(`axe: no violation in the Convert a file area at ${size}, ${theme} theme: opened, converted with a preview and skipped rows, and with an error`, async () => {
+      const { context, page } = await open(viewport, { theme, hash: `#theme=${theme}&file=1` });
+      await page.waitForFunction(() => document.querySelector('#file-digits').options.length > 1); // the area set up
+      assert.deepEqual(await violations(page), [], 'opened');
+      await page.locator('#file-skip').check();
+      await page.setInputFiles('#file-input', { name: 'log.csv', mimeType: 'text/csv', buffer: Buffer.from('t,qw,qx,qy,qz\n0,1,0,0,0\n1,0,0,0,0\n2,0,1,0,0\n') });
+      await page.waitForSelector('#file-download:not([hidden])');
+      assert.equal(await page.locator('#file-bad li').count(), 1);
+      assert.deepEqual(await violations(page), [], 'converted');
+      await page.locator('#file-skip').uncheck();
+      await page.click('#file-convert');
+      await page.waitForFunction(() => document.querySelector('#file-error').textContent !== '');
+      await page.waitForTimeout(600); // the announcements too
+      assert.deepEqual(await violations(page), [], 'an error showing');
+      await context.close();
+    });
+  }
+}
+
 test('every button has its own accessible name', async () => {
   const { context, page } = await open(SIZES.desktop);
   await page.locator('#paste-text').fill('0 0 0 1');

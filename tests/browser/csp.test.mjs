@@ -27,6 +27,7 @@ test('the page runs under its Content-Security-Policy header with no violation',
     assert.match(policy, /script-src 'sha256-[A-Za-z0-9+/]+=*' 'wasm-unsafe-eval'(;|$)/);
     assert.match(policy, /style-src 'sha256-[A-Za-z0-9+/]+=*'(;|$)/);
     assert.match(policy, /frame-ancestors 'none'/);
+    assert.match(policy, /worker-src 'self'(;|$)/);
     assert.doesNotMatch(policy, /'unsafe-inline'|'unsafe-eval'|\*/); // 'wasm-unsafe-eval' allows WebAssembly only
     assert.equal(headers['x-content-type-options'], 'nosniff');
     assert.equal(headers['referrer-policy'], 'no-referrer');
@@ -39,6 +40,11 @@ test('the page runs under its Content-Security-Policy header with no violation',
     const field = page.locator('#panel-quaternion input[data-field="q0"]');
     await field.fill('0.5');
     await field.press('Tab');
+    // The file converter: its worker (a file of its own, under worker-src 'self') converts a file.
+    await page.locator('#file-card summary').click();
+    await page.setInputFiles('#file-input', { name: 'q.csv', mimeType: 'text/csv', buffer: Buffer.from('qw,qx,qy,qz\n1,0,0,0\n') });
+    await page.waitForSelector('#file-download:not([hidden])', { timeout: 20000 });
+    assert.match(await page.textContent('#file-status'), /^Converted 1 rows?/);
     await page.waitForTimeout(300);
     const violations = await page.evaluate(() => window.__cspViolations);
     assert.deepEqual(violations, []);
