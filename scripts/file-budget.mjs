@@ -70,9 +70,19 @@ function tree(pid) {
 }
 
 const server = await startServer({ port: 0 });
-const browser = await chromium.launchServer({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
-const browserPid = browser.process().pid;
-const client = await chromium.connect(browser.wsEndpoint());
+// A switch Chromium ignores, to find this browser's processes among others'.
+const tag = `--rotcalc-file-budget=${process.pid}`;
+const client = await chromium.launch({ executablePath: '/usr/bin/chromium', args: [...CHROMIUM_ARGS, tag] });
+const browserPidText = readdirSync('/proc').filter((d) => /^\d+$/.test(d)).find((d) => {
+  try {
+    const cmd = readFileSync(`/proc/${d}/cmdline`, 'utf8');
+    return cmd.includes(tag) && !cmd.includes('--type=');
+  } catch {
+    return false;
+  }
+});
+if (!browserPidText) throw new Error('file-budget: the browser process was not found in /proc');
+const browserPid = Number(browserPidText);
 const mb = (kb) => kb / 1024;
 const results = [];
 for (let run = 0; run < runs; ++run) {
@@ -87,8 +97,11 @@ for (let run = 0; run < runs; ++run) {
   const browserBefore = browserRss();
   let peak = before;
   let browserPeak = browserBefore;
+  const timeline = [];
   const timer = setInterval(() => {
-    for (const p of renderers()) peak = Math.max(peak, p.rssKB);
+    const now = Math.max(...renderers().map((p) => p.rssKB));
+    peak = Math.max(peak, now);
+    timeline.push(now);
     browserPeak = Math.max(browserPeak, browserRss());
   }, 20);
   const t0 = performance.now();
@@ -96,6 +109,9 @@ for (let run = 0; run < runs; ++run) {
   await page.waitForSelector('#file-download:not([hidden]), #file-error:not(:empty)', { timeout: 600000 });
   const wall = performance.now() - t0;
   clearInterval(timer);
+  await page.waitForTimeout(2000);
+  const after = Math.max(...renderers().map((p) => p.rssKB));
+  if (process.env.TIMELINE) console.log(timeline.filter((_, i) => i % Math.ceil(timeline.length / 12) === 0).map((k) => Math.round(k / 1024)).join(' '), 'after', Math.round(after / 1024));
   const error = await page.textContent('#file-error');
   if (error) throw new Error(error);
   const rate = await page.textContent('#file-rate');
@@ -104,7 +120,6 @@ for (let run = 0; run < runs; ++run) {
   await context.close();
 }
 await client.close();
-await browser.close();
 server.close();
 
 const median = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];

@@ -346,47 +346,66 @@ export function createConverter(lib, options = {}) {
    * undefined; an array for a packed JSON cell), where (its line or element)
    * and its text (for reports).
    */
-  function row(cells, nums, where, text, raw) {
+  // The rotation numbers of the chunk's readable rows, one after another.
+  let flatRows = 0;
+  let flatValues = null;
+  let whereOf = (at) => `line ${at}`; // a row's place for people (each reader sets its own)
+
+  /**
+   * One row: cells (texts, passed through), nums (each cell's number or
+   * undefined, an array for a packed JSON cell; null: read the rotation's
+   * cells as numbers here), at (its line or index, see whereOf), its text
+   * (for reports) and raw (JSON texts of the cells, for JSON input).
+   */
+  function row(cells, nums, at, text, raw) {
     if (!plan) throw new FileError('internal: a row before the layout');
-    stats.read = (stats.read ?? 0) + 1;
+    const w = plan.width;
+    if (!flatValues) flatValues = new Float64Array(w * CHUNK_ROWS);
+    const base = flatRows * w;
     let problem = null;
-    const values = new Array(plan.width);
     if (cells.length !== plan.count) {
       problem = `${cells.length} ${cells.length === 1 ? 'value' : 'values'}, the first row has ${plan.count}`;
     } else if (plan.packed) {
       const v = nums[plan.columns[0]];
-      if (!Array.isArray(v) || v.length !== plan.width) problem = `${plan.names ? quoted(String(plan.names[plan.columns[0]])) : `value ${plan.columns[0] + 1}`} must be ${plan.width} numbers`;
-      else for (let k = 0; k < plan.width; ++k) values[k] = v[k];
+      if (!Array.isArray(v) || v.length !== w) problem = `${plan.names ? quoted(String(plan.names[plan.columns[0]])) : `value ${plan.columns[0] + 1}`} must be ${w} numbers`;
+      else for (let k = 0; k < w; ++k) flatValues[base + k] = v[k];
     } else {
-      for (let k = 0; k < plan.width; ++k) {
-        const c = plan.columns[k];
-        const x = nums[c];
+      const columns = plan.columns;
+      for (let k = 0; k < w; ++k) {
+        const c = columns[k];
+        const x = nums ? nums[c] : numberOf(cells[c]);
         if (typeof x !== 'number') {
           problem = `${plan.names ? `column ${quoted(String(plan.names[c]))}` : `column ${c + 1}`} is not a finite number: ${quoted(cells[c])}`;
           break;
         }
-        values[k] = x;
+        flatValues[base + k] = x;
       }
     }
     if (!problem && output.format === 'npy') {
       for (let c = 0; c < cells.length; ++c) {
-        if (!plan.isRotation.has(c) && typeof nums[c] !== 'number') {
-          throw new FileError(`${where}: a .npy file holds numbers only, and ${plan.names ? `column ${quoted(String(plan.names[c]))}` : `column ${c + 1}`} holds ${quoted(cells[c])}: choose CSV or JSON output`, { text: shownText(text) });
+        if (!plan.isRotation.has(c) && typeof (nums ? nums[c] : numberOf(cells[c])) !== 'number') {
+          throw new FileError(`${whereOf(at)}: a .npy file holds numbers only, and ${plan.names ? `column ${quoted(String(plan.names[c]))}` : `column ${c + 1}`} holds ${quoted(cells[c])}: choose CSV or JSON output`, { text: shownText(text) });
         }
       }
     }
     if (problem) {
-      // In order with the rows before it, whose rotations the core has not checked yet.
-      pending.push({ where, text, problem });
-      if (!opt.skipBad || pending.length >= CHUNK_ROWS) flush();
+      problemRow(at, text, problem);
       return;
     }
     if (preview.before.rows.length < PREVIEW_ROWS) preview.before.rows.push(cells.map(String));
-    pending.push({ cells, nums, values, where, text, raw });
+    pending.push({ cells, nums, slot: flatRows, at, text, raw });
+    flatRows += 1;
     if (pending.length >= CHUNK_ROWS) flush();
   }
 
-  function bad(where, text, message) {
+  /** A row that cannot be read: reported in order with the rows before it, whose rotations the core has not checked yet. */
+  function problemRow(at, text, problem) {
+    pending.push({ at, text, problem });
+    if (!opt.skipBad || pending.length >= CHUNK_ROWS) flush();
+  }
+
+  function bad(at, text, message) {
+    const where = whereOf(at);
     if (!opt.skipBad) throw new FileError(`${where}: ${message}: ${quoted(text)}`, { where, text: shownText(text) });
     stats.skipped += 1;
     if (stats.bad.length < MAX_REPORTED) stats.bad.push({ where, text: shownText(text), message });
@@ -418,15 +437,16 @@ export function createConverter(lib, options = {}) {
     const list = pending;
     pending = [];
     const w = plan.width;
+    const values = flatValues;
+    const count = flatRows;
+    flatRows = 0;
     const fill = (rows) => {
+      if (rows.length === count) return values.subarray(0, w * count);
       const flat = new Float64Array(w * rows.length);
-      for (let i = 0; i < rows.length; ++i) {
-        const v = rows[i].values;
-        for (let k = 0; k < w; ++k) flat[i * w + k] = v[k];
-      }
+      for (let i = 0; i < rows.length; ++i) flat.set(values.subarray(rows[i].slot * w, rows[i].slot * w + w), i * w);
       return flat;
     };
-    let rowsNow = list.filter((r) => !r.problem);
+    let rowsNow = count === list.length ? list : list.filter((r) => !r.problem);
     let rs = null;
     if (rowsNow.length > 0) {
       try {
@@ -442,15 +462,15 @@ export function createConverter(lib, options = {}) {
       const good = [];
       for (const r of list) {
         if (r.problem) {
-          bad(r.where, r.text, r.problem);
+          bad(r.at, r.text, r.problem);
           continue;
         }
         if (!rs) {
           try {
-            buildOne(r.values);
+            buildOne(Array.from(values.subarray(r.slot * w, r.slot * w + w)));
           } catch (err) {
             if (!(err instanceof RangeError || err instanceof TypeError)) throw err;
-            bad(r.where, r.text, err.message.replace(/^Rotation\.\w+: /, ''));
+            bad(r.at, r.text, err.message.replace(/^Rotation\.\w+: /, ''));
             continue;
           }
         }
@@ -487,7 +507,7 @@ export function createConverter(lib, options = {}) {
               for (let k = 0; k < gw; ++k) data[at++] = col[i * gw + k];
             }
           }
-          if (!plan.isRotation.has(c)) data[at++] = nums[c];
+          if (!plan.isRotation.has(c)) data[at++] = nums ? nums[c] : numberOf(rowsNow[i].cells[c]);
         }
         if (preview.after.rows.length < PREVIEW_ROWS) preview.after.rows.push(Array.from(data.subarray(i * K, (i + 1) * K), (x) => formatNumber(x)));
       }
@@ -522,29 +542,67 @@ export function createConverter(lib, options = {}) {
       }
       return out;
     };
-    // CSV past the preview: each line written straight (no array per row).
-    const passCells = stats.delimiter === ',';
-    const csvLine = (i) => {
-      const { cells } = rowsNow[i];
-      let line = '';
-      let sep = '';
-      for (let c = 0; c < count; ++c) {
-        if (c === plan.first) {
-          for (let g = 0; g < groups.length; ++g) {
-            const col = columns[g];
-            for (let k = i * groups[g].width, end = k + groups[g].width; k < end; ++k) {
-              line += sep + fmt(col[k]);
-              sep = ',';
+    if (!json) {
+      // CSV: straight into bytes (numbers are ASCII): no strings joined per
+      // line and no text to encode, which were half the time of a large file.
+      const passCells = stats.delimiter === ',';
+      let buf = new Uint8Array(n * (outWidth * 20 + 2 * count) + 64);
+      let pos = 0;
+      const ensure = (extra) => {
+        if (pos + extra <= buf.length) return;
+        const grown = new Uint8Array(Math.max(2 * buf.length, pos + extra));
+        grown.set(buf.subarray(0, pos));
+        buf = grown;
+      };
+      const write = (text) => { // UTF-8; the ASCII part byte by byte
+        ensure(3 * text.length + 1);
+        for (let j = 0; j < text.length; ++j) {
+          const ch = text.charCodeAt(j);
+          if (ch > 127) {
+            pos += encoder.encodeInto(text.slice(j), buf.subarray(pos)).written;
+            return;
+          }
+          buf[pos++] = ch;
+        }
+      };
+      const isRotation = plan.isRotation;
+      for (let i = 0; i < n; ++i) {
+        if (preview.after.rows.length < PREVIEW_ROWS) {
+          const out = cellsOf(i);
+          preview.after.rows.push(out);
+          write(`${out.join(',')}\n`);
+          continue;
+        }
+        const { cells } = rowsNow[i];
+        let sep = false;
+        for (let c = 0; c < count; ++c) {
+          if (c === plan.first) {
+            for (let g = 0; g < groups.length; ++g) {
+              const col = columns[g];
+              for (let k = i * groups[g].width, end = k + groups[g].width; k < end; ++k) {
+                const t = fmt(col[k]);
+                ensure(t.length + 2);
+                if (sep) buf[pos++] = 44;
+                for (let j = 0; j < t.length; ++j) buf[pos++] = t.charCodeAt(j);
+                sep = true;
+              }
             }
           }
+          if (!isRotation.has(c)) {
+            if (sep) {
+              ensure(1);
+              buf[pos++] = 44;
+            }
+            write(passCells ? cells[c] : csvCell(cells[c]));
+            sep = true;
+          }
         }
-        if (!plan.isRotation.has(c)) {
-          line += sep + (passCells ? cells[c] : csvCell(cells[c]));
-          sep = ',';
-        }
+        ensure(1);
+        buf[pos++] = 10;
       }
-      return `${line}\n`;
-    };
+      parts.push(buf.subarray(0, pos));
+      return;
+    }
     for (let i = 0; i < n; ++i) {
       if (!json && preview.after.rows.length >= PREVIEW_ROWS) {
         text += csvLine(i);
@@ -609,7 +667,8 @@ export function createConverter(lib, options = {}) {
     const take = (raw) => {
       line += 1;
       const t = raw.endsWith('\r') ? raw.slice(0, -1) : raw;
-      const trimmed = t.trim();
+      const first = t.charCodeAt(0), last = t.charCodeAt(t.length - 1);
+      const trimmed = first > 32 && last > 32 ? t : t.trim(); // most lines have no space to trim
       if (trimmed === '' || trimmed.startsWith('#') || trimmed.startsWith('%')) return;
       if (!plan) {
         delimiter = t.includes('\t') ? '\t' : t.includes(',') ? ',' : t.includes(';') ? ';' : null;
@@ -629,7 +688,7 @@ export function createConverter(lib, options = {}) {
       for (let c = 0; c < cells.length; ++c) {
         if (plan.isRotation.has(c) || output.format === 'npy') nums[c] = numberOf(cells[c]);
       }
-      row(cells, nums, `line ${line}`, trimmed);
+      row(cells, null, line, trimmed);
     };
     return {
       write(bytes, last) {
@@ -668,6 +727,7 @@ export function createConverter(lib, options = {}) {
     let elementLine = 1;
     let keys = null;
     stats.format = 'json';
+    whereOf = (at) => at; // "element k (line l)", made by the reader
     const finishElement = () => {
       index += 1;
       const text = element.trim();
@@ -677,7 +737,7 @@ export function createConverter(lib, options = {}) {
       try {
         value = JSON.parse(text);
       } catch (e) {
-        bad(where, text, `not JSON (${e.message})`);
+        problemRow(where, text, `not JSON (${e.message})`);
         return;
       }
       const flatNumbers = (v) => (Array.isArray(v) && v.every((x) => typeof x === 'number') ? v
@@ -701,19 +761,19 @@ export function createConverter(lib, options = {}) {
           cells.push(typeof v === 'string' ? v : JSON.stringify(v));
           nums.push(typeof v === 'number' ? v : plan.packed ? flatNumbers(v) ?? undefined : undefined);
         }
-        if (missing !== null) { bad(where, text, `it has no ${quoted(missing)}`); return; }
-        if (Object.keys(value).length !== keys.length) { bad(where, text, `its keys differ from the first element's (${keys.map((k) => quoted(k)).join(', ')})`); return; }
+        if (missing !== null) { problemRow(where, text, `it has no ${quoted(missing)}`); return; }
+        if (Object.keys(value).length !== keys.length) { problemRow(where, text, `its keys differ from the first element's (${keys.map((k) => quoted(k)).join(', ')})`); return; }
       } else if (Array.isArray(value)) {
         const numbers = flatNumbers(value);
         const items = numbers ?? value;
         if (!plan) plan = makePlan(null, items.length);
-        if (keys) { bad(where, text, 'an array among objects'); return; }
+        if (keys) { problemRow(where, text, 'an array among objects'); return; }
         cells = items.map((v) => (typeof v === 'string' ? v : JSON.stringify(v)));
         raw = items.map((v) => JSON.stringify(v));
         nums = items.map((v) => (typeof v === 'number' ? v : undefined));
       } else {
         if (!plan) throw new FileError(`${where}: each element of the array must be a row (an array of numbers, or an object), got ${quoted(text)}`);
-        bad(where, text, 'not a row (an array or an object)');
+        problemRow(where, text, 'not a row (an array or an object)');
         return;
       }
       row(cells, nums, where, text, raw);
@@ -781,6 +841,7 @@ export function createConverter(lib, options = {}) {
     let buffer = new Uint8Array(0);
     let rowIndex = 0;
     stats.format = 'npy';
+    whereOf = (at) => `row ${at}`;
     let width = 0, bytesPer = 8, little = true, rowBytes = 0, expected = 0;
     const readHeader = () => {
       if (buffer.length < 10) return false;
@@ -833,8 +894,8 @@ export function createConverter(lib, options = {}) {
           else finite = false;
         }
         if (rowIndex > expected) throw new FileError(`the .npy file holds more rows than its header's ${expected}`);
-        const where = `row ${rowIndex}`;
-        if (!finite) bad(where, cells.join(' '), `${cells.filter((c, k) => nums[k] === undefined).join(', ')} is not a finite number`);
+        const where = rowIndex;
+        if (!finite) problemRow(where, cells.join(' '), `${cells.filter((c, k) => nums[k] === undefined).join(', ')} is not a finite number`);
         else row(cells, nums, where, cells.join(' '));
       }
       buffer = buffer.slice(n * rowBytes);
