@@ -44,7 +44,7 @@ test('the page runs under its Content-Security-Policy header with no violation',
     await page.locator('#file-card summary').click();
     await page.setInputFiles('#file-input', { name: 'q.csv', mimeType: 'text/csv', buffer: Buffer.from('qw,qx,qy,qz\n1,0,0,0\n') });
     await page.waitForSelector('#file-download:not([hidden])', { timeout: 20000 });
-    assert.match(await page.textContent('#file-status'), /^Converted 1 rows?/);
+    assert.match(await page.textContent('#file-status'), /^Converted 1 row /);
     await page.waitForTimeout(300);
     const violations = await page.evaluate(() => window.__cspViolations);
     assert.deepEqual(violations, []);

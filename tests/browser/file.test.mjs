@@ -199,7 +199,7 @@ test('10^5 rows: the progress bar moves and a keystroke in a panel is answered w
   await page.waitForTimeout(300);
   assert.match(await page.textContent('#file-status'), /^Cancelled/, 'no late message from the stopped worker');
   await convert(page, 'small.csv', Buffer.from('qw,qx,qy,qz\n1,0,0,0\n'), 'text/csv');
-  assert.match(await page.textContent('#file-status'), /^Converted 1 rows?/);
+  assert.match(await page.textContent('#file-status'), /^Converted 1 row /);
   await context.close();
 });
 
@@ -222,6 +222,24 @@ test('a bad row at line 50 000: stop names it; skip bad rows lists it and conver
   assert.equal(lines.length, n); // the header and n - 1 rows
   assert.equal(lines[49999].split(',')[0], '49999', 'the row after the bad one follows the one before it');
   assert.doesNotMatch(lines.join('\n'), /NaN/);
+  await context.close();
+});
+
+test('a file dropped on the drop zone is converted', async () => {
+  const { context, page } = await open();
+  await page.evaluate(() => {
+    const data = new DataTransfer();
+    data.items.add(new File(['roll,pitch,yaw\n0,0,90\n'], 'angles.csv', { type: 'text/csv' }));
+    const zone = document.querySelector('#file-drop');
+    zone.dispatchEvent(new DragEvent('dragover', { dataTransfer: data, bubbles: true, cancelable: true }));
+    zone.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+  });
+  await page.waitForSelector('#file-download:not([hidden])');
+  assert.equal(await page.textContent('#file-name'), 'angles.csv: 22 bytes.');
+  assert.match(await page.textContent('#file-status'), /^Converted 1 row \(CSV; Euler ZYX, radians from columns yaw, pitch, roll\)\.$/);
+  const lines = (await download(page)).bytes.toString('utf8').trim().split('\n');
+  // Yaw 90 rad about z (in radians, as the names say nothing of degrees).
+  assert.deepEqual(lines[1].split(',').map(Number), Rotation.fromEuler('ZYX', [90, 0, 0]).toMatrix().flat());
   await context.close();
 });
 

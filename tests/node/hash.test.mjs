@@ -36,7 +36,7 @@ test('unknown keys, bad values, prototype names and oversized text are refused, 
 test('every enumerated setting: each allowed value is read, anything else is refused with the choices', () => {
   const allowed = {
     units: ['rad', 'deg'], order: ['wxyz', 'xyzw'], theme: ['auto', 'light', 'dark'], view: ['main', 'slerp'],
-    tol: ['typed', '1e-9', '1e-6', '1e-4', '1e-3', '1e-2'], explain: ['0', '1'],
+    tol: ['typed', '1e-9', '1e-6', '1e-4', '1e-3', '1e-2'], explain: ['0', '1'], file: ['0', '1'],
     digits: ['3', '4', '5', '6', '7', '8', '9', '10', '11', '12', '13', '14', '15', '16', '17', 'full'],
     src: ['quaternion', 'matrix', 'angleAxis', 'rotationVector', 'euler', 'mrp', 'rodrigues'],
     ak: ['auto', 'quaternion', 'matrix', 'angleAxis', 'rotationVector', 'euler', 'mrp', 'rodrigues'],
@@ -121,4 +121,14 @@ test('encodeHash: keys in a fixed order, numbers at full precision, empty texts 
   // The shortest decimal that reads back to the same double.
   const q = [0.1 + 0.2, Math.SQRT1_2, -Math.PI, 5e-324];
   assert.deepEqual(decodeHash(encodeHash({ ...base, src: 'quaternion', in: q })).settings.in, q);
+});
+
+test('the Convert a file area: file=1 opens it and is written only while it is open', () => {
+  const base = { src: 'euler', in: [30, 20, 10], units: 'deg', order: 'wxyz', digits: '6', seq: 'ZYX', theme: 'auto', tol: 'typed', view: 'main', explain: '0', t: 0.5 };
+  assert.doesNotMatch(encodeHash({ ...base, file: '0' }), /file=/);
+  assert.doesNotMatch(encodeHash(base), /file=/);
+  const open = encodeHash({ ...base, file: '1' });
+  assert.match(open, /&file=1&/);
+  assert.equal(decodeHash(open).settings.file, '1');
+  assert.deepEqual(decodeHash('#file=yes').problems, ['"file" = "yes" is not one of 0, 1']);
 });

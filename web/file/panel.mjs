@@ -175,14 +175,13 @@ export function setupFileArea({ frames, onToggle }) {
       showPreview(m.preview);
       const read = describeInput(stats);
       const skipped = stats.skipped ? ` ${stats.skipped.toLocaleString('en')} bad ${stats.skipped === 1 ? 'row was' : 'rows were'} skipped${stats.skipped > stats.bad.length ? ` (the first ${stats.bad.length} are listed)` : ''}.` : '';
-      status.textContent = `Converted ${stats.rows.toLocaleString('en')} rows (${read}).${skipped}`;
+      status.textContent = `Converted ${stats.rows.toLocaleString('en')} ${stats.rows === 1 ? 'row' : 'rows'} (${read}).${skipped}`;
       $('#file-bad').replaceChildren(...stats.bad.map((b) => el('li', {}, `${b.where} skipped: ${b.message}: ${b.text}`)));
-      const [, ending] = { csv: [0, '.csv'], npy: [0, '.npy'], json: [0, '.json'] }[options().output.format] ?? [0, ''];
       url = URL.createObjectURL(m.blob);
       const a = $('#file-download');
       const base = file.name.replace(/\.[^.]*$/, '') || 'rotations';
       a.href = url;
-      a.download = `${base}-converted${blobEnding(m.blob) || ending}`;
+      a.download = `${base}-converted${blobEnding(m.blob)}`;
       a.textContent = `Download ${a.download} (${m.blob.size.toLocaleString('en')} bytes)`;
       a.hidden = false;
     }
@@ -194,7 +193,7 @@ export function setupFileArea({ frames, onToggle }) {
     const kind = { quaternion: `quaternion [${s.scalarFirst ? 'w, x, y, z' : 'x, y, z, w'}]`, matrix: 'rotation matrix', euler: `Euler ${s.seq}`, rotvec: 'rotation vector' }[s.kind] ?? s.kind;
     const unit = s.degrees === null ? '' : s.degrees ? ', degrees' : ', radians';
     const from = { text: s.delimiter === 'whitespace' ? 'text in columns' : s.delimiter === '\t' ? 'TSV' : s.delimiter === ';' ? 'text with semicolons' : 'CSV', npy: '.npy', json: 'JSON' }[s.format];
-    return `${from}; ${kind}${unit} from ${s.header ? 'columns' : 'columns number'} ${s.columns.join(', ')}`;
+    return `${from}; ${kind}${unit} from ${s.columns.length === 1 ? `the value ${s.columns[0]}` : `columns ${s.columns.join(', ')}`}`;
   }
 
   card.addEventListener('toggle', () => {
