@@ -584,6 +584,8 @@ test('keyboard only: Tab reaches every control, arrows orbit the 3D view', async
   await fresh();
   await page.locator('#explain').evaluate((d) => { d.open = true; });
   await page.locator('#frame-axes').evaluate((d) => { d.open = true; });
+  await page.locator('#file-card').evaluate((d) => { d.open = true; }); // the Convert a file controls too
+  await page.waitForFunction(() => document.querySelector('#file-digits').options.length > 1);
   await page.locator('#paste-text').fill('0 0 0 1'); // so the choice buttons exist too
   await page.locator('body').click({ position: { x: 1, y: 1 } });
   const controls = await page.evaluate(() => {

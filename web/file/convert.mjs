@@ -263,7 +263,7 @@ export function createConverter(lib, options = {}) {
   let reader = null; // by format: takes bytes, calls row()
   let total = 0; // bytes seen
   let firstBytes = new Uint8Array(0);
-  let pending = []; // rows of the current chunk: { where, text, cells, values }
+  let pending = []; // rows of the current chunk, readable ones and ones with a problem, in file order
   let parts = []; // output pieces of the current write()
   let wroteAny = false; // JSON: a row was written (the separator)
 
