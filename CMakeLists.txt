@@ -126,9 +126,10 @@ if(EMSCRIPTEN)
   add_executable(rotcalc_wasm_web src/bindings/bindings.cpp)
   target_link_libraries(rotcalc_wasm_web PRIVATE rotcalc_core)
   target_link_options(rotcalc_wasm_web PRIVATE ${ROTCALC_WASM_LINK_OPTIONS} -sDYNAMIC_EXECUTION=0)
-  # The page has no keyframe interpolation (Slerp, RotationSpline): without
-  # their bindings the linker drops their code, 6.4 KB of the page's gzip.
-  target_compile_definitions(rotcalc_wasm_web PRIVATE ROTCALC_KEYFRAMES=0)
+  # The page uses neither keyframe interpolation (Slerp, RotationSpline) nor
+  # convert(): without their bindings the linker drops their code (6.4 KB of
+  # the page's gzip for the keyframes).
+  target_compile_definitions(rotcalc_wasm_web PRIVATE ROTCALC_PAGE=1)
   set_target_properties(rotcalc_wasm_web PROPERTIES
     OUTPUT_NAME rotcalc_wasm
     SUFFIX ".mjs"

@@ -39,11 +39,14 @@ for (const f of ['dist/web/rotcalc_wasm.mjs', 'dist/web/rotcalc_wasm.wasm']) {
 }
 
 // The facade (src/js/index.mjs) imports '../../dist/rotcalc_wasm.mjs': give
-// the page web/wasm.mjs instead. Nothing else is redirected.
+// the page web/wasm.mjs instead, and its keyframes (absent from the page's
+// WASM build) web/no-keyframes.mjs. Nothing else is redirected.
 const pageCore = {
   name: 'rotcalc-page-core',
   setup(build) {
     build.onResolve({ filter: /\/dist\/rotcalc_wasm\.mjs$/ }, () => ({ path: join(root, 'web', 'wasm.mjs') }));
+    // No keyframe interpolation in the page (its WASM build leaves it out too).
+    build.onResolve({ filter: /^\.\/keyframes\.mjs$/ }, () => ({ path: join(root, 'web', 'no-keyframes.mjs') }));
   },
 };
 

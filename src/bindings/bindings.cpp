@@ -15,9 +15,11 @@
 #include "core/frames.hpp"
 #include "core/keyframes.hpp"
 
-// 0 in the page's build (CMakeLists.txt), which has no keyframe interpolation.
-#ifndef ROTCALC_KEYFRAMES
-#define ROTCALC_KEYFRAMES 1
+// 1 in the calculator page's build (CMakeLists.txt): it uses neither keyframe
+// interpolation nor convert(), and without their bindings the linker drops
+// their code.
+#ifndef ROTCALC_PAGE
+#define ROTCALC_PAGE 0
 #endif
 
 namespace {
@@ -179,7 +181,7 @@ int change_basis(Address q, std::size_t n, Address P, Address Q, double toleranc
   return report(rotcalc::change_basis(in(q), n, in(P), in(Q), tolerance, out(o)));
 }
 
-#if ROTCALC_KEYFRAMES
+#if !ROTCALC_PAGE
 // Keyframes hold all their times and rotations at once (a spline couples
 // them all): a second buffer that grows to the largest set asked for and is
 // reused, so only the first use of a larger set grows the heap.
@@ -268,11 +270,13 @@ EMSCRIPTEN_BINDINGS(rotcalc) {
   function("apply_checked", &apply_checked);
   function("basis_between", &basis_between);
   function("change_basis", &change_basis);
+#if !ROTCALC_PAGE
   function("convert", &convert);
+#endif
   function("heap_alloc", &heap_alloc);
   function("heap_free", &heap_free);
 
-#if ROTCALC_KEYFRAMES
+#if !ROTCALC_PAGE
   function("workspace_address", &workspace_address);
   function("check_times", +[](Address t, std::size_t n) { return report(rotcalc::check_times(in(t), n)); });
   function("segment_rotation_vectors", +[](Address q, std::size_t n, Address r) {

@@ -746,6 +746,7 @@ function kindOf(where, name, kind) {
 export function convert(from, input, to, out, options) {
   const where = 'convert';
   const c = core(where);
+  if (typeof c.convert !== 'function') throw new Error(`${where}: this build of rotcalc has no convert() (the calculator page's build leaves it out)`);
   if (options === undefined && out !== undefined && out !== null && !ArrayBuffer.isView(out) && !heapParts(out) &&
     !(typeof out === 'object' && 'array' in out)) {
     options = out;

@@ -23,7 +23,7 @@ const S = Math.SQRT1_2;
 // the .wasm beside the module instead of as base64 would free about 15 KB
 // (but needs a loader that Node, browsers and bundlers all resolve).
 const MAX_PACKED = 144 * 1024;
-const MAX_UNPACKED = 400 * 1024;
+const MAX_UNPACKED = 440 * 1024; // 412.9 KB with the above (the CHANGELOG ships too)
 
 function run(file, cwd = project.app) {
   const r = spawnSync(process.execPath, [file], { cwd, encoding: 'utf8' });
