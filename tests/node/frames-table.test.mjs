@@ -104,7 +104,7 @@ test('a convention that is none: the message names the argument and the value, a
   fails(5, 'TypeError', `frames.basis: to must be a coordinate convention (a name, signed axes or a 3x3 matrix), got 5${known}`);
   fails({ world: 'ros' }, 'TypeError', /to must be a coordinate convention .*, got \{"world": "ros"\}/);
   fails(null, 'TypeError', /got null/);
-  fails([[1, 0], [0, 1]], 'RangeError', /frames\.basis: to/);
+  fails([[1, 0], [0, 1]], 'TypeError', 'frames.basis: to must be a 3x3 array of rows or 9 numbers in row-major order, got [[1, 0], [0, 1]]');
 });
 
 test('conventionPairs: (from, to) changes world and body alike', () => {
