@@ -202,8 +202,8 @@ export function parseExpression(text, options = {}) {
   // Between units as the core converts (angle_in_unit): (x / pi) * 180 and
   // (x / 180) * pi, exact where x is a multiple of pi/4 or of 45. An
   // expression in pi that is a plain multiple of it is read again with
-  // pi = 180 instead: pi/6 in a degrees field is then exactly 30, where
-  // (fl(pi)/6 / fl(pi)) * 180 would be 29.999999999999996.
+  // pi = 180 instead: 11pi in a degrees field is then exactly 1980 and pi/7
+  // is 180/7, where (fl(11 pi) / fl(pi)) * 180 would be 1979.9999999999998.
   if (unit === true && !degrees) x = (x / 180) * Math.PI;
   else if (unit === false && degrees) {
     const converted = (x / Math.PI) * 180;
