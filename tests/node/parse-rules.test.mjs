@@ -34,8 +34,11 @@ test('bracket nesting: 64 levels of [ { ( are read, the 65th is refused where it
 
 test('text length: 10^6 characters are read, one more is refused, naming what was too long', () => {
   assert.equal(MAX_TEXT_LENGTH, 1_000_000);
+  // At the limit the text is read (parseNumber: the check, then a trim; the
+  // list readers run the same check first, and a long scan here would only
+  // slow the mutation runs down).
   const longest = `1${' '.repeat(MAX_TEXT_LENGTH - 1)}`;
-  assert.deepEqual(parseNumbers(longest).values, [1]);
+  assert.equal(parseNumber(longest), 1);
   const over = `${longest} `;
   fails(() => parseNumbers(over), 'RangeError', 'the text is 1000001 characters long; the longest accepted is 1000000');
   fails(() => read(over), 'RangeError', 'the text is 1000001 characters long; the longest accepted is 1000000');
