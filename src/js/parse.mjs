@@ -207,7 +207,7 @@ export function parseExpression(text, options = {}) {
   if (unit === true && !degrees) x = (x / 180) * Math.PI;
   else if (unit === false && degrees) {
     const converted = (x / Math.PI) * 180;
-    const inDegrees = r.usesPi && r.unit === null ? evaluateExpression(text, 'the expression', 180).value : NaN;
+    const inDegrees = r.usesPi ? evaluateExpression(text, 'the expression', 180).value : NaN; // "11pi rad" too
     x = Math.abs(inDegrees - converted) <= 1e-9 * Math.max(1, Math.abs(converted)) ? inDegrees : converted;
   }
   if (!Number.isFinite(x)) throw new RangeError(`${quote(text)} is too large`);

@@ -33,7 +33,9 @@ test('the translation of a pasted transform is kept in the URDF and NumPy code',
 test('pi in a degrees field is converted exactly where the expression is a multiple of pi', async () => {
   const { parseExpression } = await import('../../src/js/parse.mjs');
   const deg = { degrees: true };
-  for (const [text, value] of [['pi/6', 30], ['2pi/3', 120], ['pi/3', 60], ['-3π/4', -135], ['π', 180], ['pi/2 rad', 90]]) {
+  // 11pi and pi/7: where (x / fl(pi)) * 180 rounds away from k * 180; with "rad" written out too.
+  for (const [text, value] of [['pi/6', 30], ['2pi/3', 120], ['pi/3', 60], ['-3π/4', -135], ['π', 180], ['pi/2 rad', 90],
+    ['11pi', 1980], ['11pi rad', 1980], ['11 pi radians', 1980], ['pi/7 rad', 180 / 7]]) {
     assert.equal(parseExpression(text, deg), value, text);
   }
   // Not a multiple of pi: (x / pi) * 180 of the value in radians.
