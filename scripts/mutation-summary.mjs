@@ -2,21 +2,40 @@
 // (and uncovered) mutants, one a line: file:line:column, mutator, the
 // replacement. Score as Stryker counts it: (killed + timeout) over every
 // valid mutant (killed, timeout, survived, no coverage).
-//   node scripts/mutation-summary.mjs reports/mutation/parse.json [--all]
-// --all also prints the killed count per mutator.
+//   node scripts/mutation-summary.mjs reports/mutation/parse.json
+//   node scripts/mutation-summary.mjs A.json B.json ...
+// With several reports of the same source (runs with different test
+// subsets, e.g. one limited to line ranges), a mutant counts as killed when
+// any run killed it: each subset is part of the suite, so the suite kills at
+// least their union. The first report gives the set of mutants.
 import { readFileSync } from 'node:fs';
 
-const [file = 'reports/mutation/mutation.json'] = process.argv.slice(2).filter((a) => !a.startsWith('--'));
-const report = JSON.parse(readFileSync(file, 'utf8'));
-for (const [name, entry] of Object.entries(report.files)) {
+const files = process.argv.slice(2).filter((a) => !a.startsWith('--'));
+if (files.length === 0) files.push('reports/mutation/mutation.json');
+const [first, ...others] = files.map((f) => JSON.parse(readFileSync(f, 'utf8')));
+const key = (m) => `${m.location.start.line}:${m.location.start.column}:${m.mutatorName}:${m.replacement}`;
+const detected = (m) => m.status === 'Killed' || m.status === 'Timeout';
+
+for (const [name, entry] of Object.entries(first.files)) {
+  const killedElsewhere = new Set();
+  for (const other of others) {
+    const o = other.files[name];
+    if (!o) continue;
+    if (o.source !== entry.source) {
+      console.error(`${name}: a report holds another version of the source; it is not merged`);
+      continue;
+    }
+    for (const m of o.mutants) if (detected(m)) killedElsewhere.add(key(m));
+  }
+  const mutants = entry.mutants.map((m) => (!detected(m) && killedElsewhere.has(key(m)) ? { ...m, status: 'Killed' } : m));
   const count = {};
-  for (const m of entry.mutants) count[m.status] = (count[m.status] ?? 0) + 1;
+  for (const m of mutants) count[m.status] = (count[m.status] ?? 0) + 1;
   const killed = (count.Killed ?? 0) + (count.Timeout ?? 0);
   const valid = killed + (count.Survived ?? 0) + (count.NoCoverage ?? 0);
   const score = valid ? (100 * killed / valid).toFixed(1) : 'n/a';
   console.log(`${name}: ${score} % (${killed} of ${valid} killed; ${JSON.stringify(count)})`);
   const lines = entry.source.split('\n');
-  const alive = entry.mutants
+  const alive = mutants
     .filter((m) => m.status === 'Survived' || m.status === 'NoCoverage')
     .sort((a, b) => a.location.start.line - b.location.start.line || a.location.start.column - b.location.start.column);
   for (const m of alive) {
