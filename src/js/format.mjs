@@ -18,8 +18,8 @@ export function formatNumber(x, digits = 'full') {
   if (typeof x !== 'number' || !Number.isFinite(x)) return String(x);
   if (x === 0) return '0';
   if (digits === 'full' || !digits) return String(x);
-  const text = String(Number(x.toPrecision(digits)));
-  return text === '-0' ? '0' : text;
+  // Never "-0": x is not 0, and rounding to significant digits keeps it off 0.
+  return String(Number(x.toPrecision(digits)));
 }
 
 /**

@@ -101,6 +101,8 @@ test('a convention that is none: the message names the argument and the value, a
   fails('+z+y+y', 'RangeError', `frames.basis: to "+z+y+y" ${twice('y')}`);
   fails('UFD', 'RangeError', `frames.basis: to "UFD" ${twice('z')}`); // up and down
   fails('LRU', 'RangeError', /names the y axis twice/);
+  // Letters and signed axes only as the whole text.
+  for (const text of ['XRUF', 'RUFX', '1+x', '+xyz']) fails(text, 'RangeError', `frames.basis: to is not a known coordinate convention: ${JSON.stringify(text)}${known}`);
   fails(5, 'TypeError', `frames.basis: to must be a coordinate convention (a name, signed axes or a 3x3 matrix), got 5${known}`);
   fails({ world: 'ros' }, 'TypeError', /to must be a coordinate convention .*, got \{"world": "ros"\}/);
   fails(null, 'TypeError', /got null/);
@@ -146,4 +148,6 @@ test('conventionPairs: wrong shapes are named', () => {
   fails([Float64Array.from(I), undefined, 1], 'TypeError', `${passTwo} 1 argument`);
   fails(['ros', 'mars', 2], 'RangeError', /Rotation\.changeBasis: to is not a known/);
   fails(['mars', 'ros', 2], 'RangeError', /Rotation\.changeBasis: from is not a known/);
+  // With two arguments an object is no { world, body } form but a wrong convention.
+  fails([{ world: ['ros', 'ned'] }, 'ros', 2], 'TypeError', /^Rotation\.changeBasis: from must be a coordinate convention/);
 });
