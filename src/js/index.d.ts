@@ -269,6 +269,16 @@ export declare class RotationArray {
   /** angles: 3 numbers per rotation in the order of seq. */
   static fromEuler(seq: EulerSequence, angles: NumberList, options?: DegreesOption): RotationArray;
   static fromRotations(rotations: readonly Rotation[]): RotationArray;
+  /** angle, x, y, z per rotation (the axis any non-zero length), as Rotation.fromAngleAxis. */
+  static fromAngleAxis(angleAxis: BatchInput, options?: DegreesOption): RotationArray;
+  /** 3 modified Rodrigues parameters per rotation. */
+  static fromMRP(p: BatchInput): RotationArray;
+  /** 3 Rodrigues (Gibbs) parameters per rotation. */
+  static fromRodrigues(g: BatchInput): RotationArray;
+  /** n identity rotations. */
+  static identity(n: number): RotationArray;
+  /** Rotations and RotationArrays, in order, as one array. */
+  static concat(list: readonly (Rotation | RotationArray)[]): RotationArray;
 
   readonly length: number;
   /** Whether free() was called. */
@@ -306,6 +316,24 @@ export declare class RotationArray {
   slerp(other: RotationArray | Rotation, t: number | BatchInput): RotationArray;
   /** Rotation angles in [0, pi] (radians): toAngleAxis().angle of each. */
   magnitudes<O extends BatchOut = Float64Array>(out?: O): O;
+  /** angle, x, y, z per rotation, angle in [0, pi] (or degrees). */
+  toAngleAxis<O extends BatchOut = Float64Array>(out?: O): O;
+  toAngleAxis<O extends BatchOut = Float64Array>(options?: DegreesOption, out?: O): O;
+  /** 3 per rotation, |p| <= 1. */
+  toMRP<O extends BatchOut = Float64Array>(out?: O): O;
+  /** 3 per rotation; a half turn among them -> RangeError naming its index. */
+  toRodrigues<O extends BatchOut = Float64Array>(out?: O): O;
+  /** The angle between this[i] and other[i] (other may be one rotation), in [0, pi] or degrees. */
+  angleTo(other: RotationArray | Rotation, options?: DegreesOption): Float64Array;
+  /** 1 where angleTo(other) <= tolerance (radians, default 1e-12), else 0. */
+  equals(other: RotationArray | Rotation, tolerance?: number): Uint8Array;
+  /** Rotations start..end-1, as Array.prototype.slice. */
+  slice(start?: number, end?: number): RotationArray;
+  /** The rotations at these indices, in order. */
+  take(indices: NumberList): RotationArray;
+  /** A new array with rotation i replaced (RotationArray is immutable). */
+  set(i: number, rotation: Rotation): RotationArray;
+  [Symbol.iterator](): IterableIterator<Rotation>;
   /** The chordal L2 mean (top eigenvector of sum w_i q_i q_i^T); weights >= 0, one per rotation, not all 0. */
   mean(weights?: BatchInput): Rotation;
   /** Each orientation in other coordinate conventions (as Rotation.changeBasis), in one core pass. */

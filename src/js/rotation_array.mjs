@@ -455,6 +455,58 @@ export class RotationArray {
       (c, i, n, o) => c.from_euler(axes[0], axes[1], axes[2], intrinsic, i, n, scale, o));
   }
 
+  /** angle, x, y, z per rotation (chapter eq. 1.29): the axis of any length but 0, as Rotation.fromAngleAxis. */
+  static fromAngleAxis(angleAxis, options) {
+    const where = 'RotationArray.fromAngleAxis';
+    const { degrees } = readOptions(where, options, { degrees: false });
+    const scale = degrees ? DEG : 1;
+    return RotationArray.#build(where, 'angleAxis', 'angle-axis', angleAxis, 4,
+      (c, i, n, o) => c.from_angle_axis(i, n, scale, o));
+  }
+
+  /** 3 modified Rodrigues parameters per rotation, as Rotation.fromMRP. */
+  static fromMRP(p) {
+    return RotationArray.#build('RotationArray.fromMRP', 'p', 'MRP vector', p, 3,
+      (c, i, n, o) => c.module.from_mrp(i, n, o));
+  }
+
+  /** 3 Rodrigues (Gibbs) parameters per rotation, as Rotation.fromRodrigues. */
+  static fromRodrigues(g) {
+    return RotationArray.#build('RotationArray.fromRodrigues', 'g', 'Rodrigues vector', g, 3,
+      (c, i, n, o) => c.module.from_rodrigues(i, n, o));
+  }
+
+  /** n identity rotations. */
+  static identity(n) {
+    const where = 'RotationArray.identity';
+    core(where);
+    if (!Number.isInteger(n) || n < 0) throw new RangeError(`${where}: n must be a whole number >= 0, got ${describe(n)}`);
+    const h = allocate(where, 4 * n);
+    const q = h.array;
+    for (let i = 0; i < n; ++i) q[4 * i] = 1;
+    return new RotationArray(token, h);
+  }
+
+  /**
+   * Rotation values and RotationArrays, in order, as one array (SciPy's
+   * Rotation.concatenate).
+   */
+  static concat(list) {
+    const where = 'RotationArray.concat';
+    core(where);
+    if (!Array.isArray(list)) throw new TypeError(`${where}: list must be an array of Rotation and RotationArray values, got ${describe(list)}`);
+    const parts = list.map((v, i) => RotationArray.#rotations(where, `list[${i}]`, v));
+    const n = parts.reduce((sum, p) => sum + p.length, 0);
+    const h = allocate(where, 4 * n);
+    let at = 0;
+    for (const p of parts) {
+      const { data, address } = p.place;
+      h.array.set(data ?? core(where).heap.subarray(address / 8, address / 8 + 4 * p.length), at);
+      at += 4 * p.length;
+    }
+    return new RotationArray(token, h);
+  }
+
   /** The rotations of an array of Rotation values, in order. */
   static fromRotations(list) {
     const where = 'RotationArray.fromRotations';
@@ -550,6 +602,108 @@ export class RotationArray {
     const scale = degrees ? DEG : 1;
     return this.#export(where, 3, target, '3 per rotation',
       (c, q, n, o) => c.to_euler(axes[0], axes[1], axes[2], intrinsic, q, n, scale, o, 0));
+  }
+
+  /** angle, x, y, z per rotation, angle in [0, pi] (or degrees), as Rotation.toAngleAxis. Called as (out), (options) or (options, out). */
+  toAngleAxis(options, out) {
+    const where = 'RotationArray.toAngleAxis';
+    const [{ degrees }, target] = optionsAndOut(where, options, out, { degrees: false });
+    const scale = degrees ? DEG : 1;
+    return this.#export(where, 4, target, '4 per rotation', (c, q, n, o) => c.to_angle_axis(q, n, scale, o));
+  }
+
+  /** 3 modified Rodrigues parameters per rotation, |p| <= 1. */
+  toMRP(out) {
+    return this.#export('RotationArray.toMRP', 3, out, '3 per rotation', (c, q, n, o) => c.module.to_mrp(q, n, o));
+  }
+
+  /** 3 Rodrigues (Gibbs) parameters per rotation; a half turn among them is a RangeError naming it. */
+  toRodrigues(out) {
+    const where = 'RotationArray.toRodrigues';
+    const c = core(where);
+    const q = this.#address(where);
+    const n = this.#n;
+    const target = output(where, out, 3 * n, '3 per rotation');
+    noOverlap(where, { address: q, length: 4 * n }, 4, target, 3);
+    const bad = run(c, n, [{ address: q, width: 4 }, { ...operand(target, 3, 0), output: true }],
+      (a, count) => c.module.to_rodrigues(a[0], count, a[1]));
+    if (bad) {
+      throw new RangeError(`${where}: rotation ${bad.index} is a half turn (angle pi, |w| <= 2^-50), which has no Rodrigues (Gibbs) vector: tan(angle/2) is infinite; ${this.at(bad.index)}`);
+    }
+    return target.result;
+  }
+
+  /** The angle between this[i] and other[i] in [0, pi] (or degrees); other broadcasts from length 1. */
+  angleTo(other, options) {
+    const where = 'RotationArray.angleTo';
+    const c = core(where);
+    const q = this.#address(where);
+    const { degrees } = readOptions(where, options, { degrees: false });
+    const b = RotationArray.#rotations(where, 'other', other);
+    const n = commonLength(where, [this.#n, b.length], ['this', 'other']);
+    const A = operand({ address: q }, 4, this.#n);
+    const B = operand(b.place, 4, b.length);
+    if (n === 1) A.broadcast = B.broadcast = false;
+    const target = output(where, undefined, n, '1 per rotation');
+    run(c, n, [A, B, { ...operand(target, 1, 0), output: true }],
+      (a, count) => c.angle_between(a[0], A.broadcast ? 0 : 4, a[1], B.broadcast ? 0 : 4, count, degrees ? DEG : 1, a[2]));
+    return target.result;
+  }
+
+  /** this[i].equals(other[i], tolerance) for each i, as a Uint8Array of 0 and 1. */
+  equals(other, tolerance = 1e-12) {
+    const where = 'RotationArray.equals';
+    if (typeof tolerance !== 'number' || !(tolerance >= 0)) throw new RangeError(`${where}: tolerance must be a number >= 0, got ${describe(tolerance)}`);
+    const angles = this.angleTo(other);
+    return Uint8Array.from(angles, (a) => (a <= tolerance ? 1 : 0));
+  }
+
+  /** Rotations start..end-1 (negative indices count from the end, as Array.prototype.slice). */
+  slice(start = 0, end = this.#n) {
+    const where = 'RotationArray.slice';
+    const n = this.#n;
+    const clamp = (i, name) => {
+      if (!Number.isInteger(i)) throw new TypeError(`${where}: ${name} must be an integer, got ${describe(i)}`);
+      return Math.min(n, Math.max(0, i < 0 ? i + n : i));
+    };
+    const a = clamp(start, 'start');
+    const b = Math.max(a, clamp(end, 'end'));
+    return this.take(Array.from({ length: b - a }, (_, k) => a + k));
+  }
+
+  /** The rotations at the given indices, in that order (repeats allowed; negative count from the end). */
+  take(indices) {
+    const where = 'RotationArray.take';
+    this.#address(where);
+    if (!Array.isArray(indices) && !ArrayBuffer.isView(indices)) throw new TypeError(`${where}: indices must be an array of integers, got ${describe(indices)}`);
+    const n = this.#n;
+    const h = allocate(where, 4 * indices.length);
+    const src = this.#h.array, dst = h.array;
+    for (let j = 0; j < indices.length; ++j) {
+      const i = Number(indices[j]);
+      const k = i < 0 ? i + n : i;
+      if (!Number.isInteger(i) || k < 0 || k >= n) {
+        h.free();
+        throw new RangeError(`${where}: indices[${j}] = ${describe(indices[j])} is not an index of this array (length ${n})`);
+      }
+      dst.set(src.subarray(4 * k, 4 * k + 4), 4 * j);
+    }
+    return new RotationArray(token, h);
+  }
+
+  /** A new array with rotation i replaced by `rotation` (this one is unchanged: RotationArray is immutable). */
+  set(i, rotation) {
+    const where = 'RotationArray.set';
+    if (!(rotation instanceof internal.Rotation)) throw new TypeError(`${where}: rotation must be a Rotation, got ${describe(rotation)}`);
+    this.at(i); // checks the index
+    const copy = this.slice();
+    internal.quaternionOf(rotation, copy.#h.array, 4 * (i < 0 ? i + this.#n : i));
+    return copy;
+  }
+
+  /** for (const r of rs): each rotation as a Rotation. */
+  *[Symbol.iterator]() {
+    for (let i = 0; i < this.#n; ++i) yield this.at(i);
   }
 
   /** The rotation angle of each, in [0, pi]: toAngleAxis().angle of each element. */
