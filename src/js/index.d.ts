@@ -334,6 +334,10 @@ export declare class RotationArray {
   /** A new array with rotation i replaced (RotationArray is immutable). */
   set(i: number, rotation: Rotation): RotationArray;
   [Symbol.iterator](): IterableIterator<Rotation>;
+  /** this[i]^t (t one number or one per element), as Rotation.power. */
+  power(t: number | BatchInput): RotationArray;
+  /** As apply, with the inverse rotations. */
+  applyInverse<O extends BatchOut = Float64Array>(vectors: BatchInput, out?: O): O;
   /** The chordal L2 mean (top eigenvector of sum w_i q_i q_i^T); weights >= 0, one per rotation, not all 0. */
   mean(weights?: BatchInput): Rotation;
   /** Each orientation in other coordinate conventions (as Rotation.changeBasis), in one core pass. */

@@ -352,6 +352,17 @@ function operand(place, width, length) {
     : { data: place.data, width, broadcast: length === 1 };
 }
 
+/** t of slerp and power: one finite number for all, or one per element. */
+function exponents(where, t) {
+  if (typeof t === 'number') {
+    if (!Number.isFinite(t)) throw new RangeError(`${where}: t must be a finite number, got ${t}`);
+    const data = Float64Array.of(t);
+    return { data, length: 1, view: () => data };
+  }
+  if (Array.isArray(t) || ArrayBuffer.isView(t) || heapParts(t)) return source(where, 't', t, 1, 'element');
+  throw new TypeError(`${where}: t must be a number, or one number per element (a Float64Array, a HeapArray or an array), got ${describe(t)}`);
+}
+
 /**
  * Many rotations, immutable, held as N canonical unit quaternions
  * [w, x, y, z] (w > 0, or w == 0 and the first non-zero of x, y, z
@@ -701,6 +712,38 @@ export class RotationArray {
     return copy;
   }
 
+  /** this[i]^t[i] (as Rotation.power): t one number for all or one per element. */
+  power(t) {
+    const where = 'RotationArray.power';
+    const c = core(where);
+    const q = this.#address(where);
+    const times = exponents(where, t);
+    const n = commonLength(where, [this.#n, times.length], ['this', 't']);
+    const A = operand({ address: q }, 4, this.#n);
+    const T = operand(times, 1, times.length);
+    if (n === 1) A.broadcast = T.broadcast = false;
+    return RotationArray.#make(where, n, (o) => {
+      const bad = run(c, n, [A, T, { address: o, width: 4 }],
+        (a, count) => c.module.power(a[0], A.broadcast ? 0 : 4, a[1], T.broadcast ? 0 : 1, count, a[2]));
+      if (bad) {
+        const tb = times.view()[T.broadcast ? 0 : bad.index];
+        throw new RangeError(Number.isFinite(tb)
+          ? `${where}: t times the angle overflows a double: t = ${tb} (element ${bad.index})`
+          : `${where}: t[${bad.index}] must be a finite number, got ${tb}`);
+      }
+    });
+  }
+
+  /** Vectors rotated by the inverses: as apply, with this[i]^-1 (Rotation.applyInverse). */
+  applyInverse(vectors, out) {
+    const inverse = this.inverse();
+    try {
+      return inverse.apply(vectors, out);
+    } finally {
+      inverse.free();
+    }
+  }
+
   /** for (const r of rs): each rotation as a Rotation. */
   *[Symbol.iterator]() {
     for (let i = 0; i < this.#n; ++i) yield this.at(i);
@@ -791,16 +834,7 @@ export class RotationArray {
     const c = core(where);
     const q = this.#address(where);
     const b = RotationArray.#rotations(where, 'other', other);
-    let times;
-    if (typeof t === 'number') {
-      if (!Number.isFinite(t)) throw new RangeError(`${where}: t must be a finite number, got ${t}`);
-      const data = Float64Array.of(t);
-      times = { data, length: 1, view: () => data };
-    } else if (Array.isArray(t) || ArrayBuffer.isView(t) || heapParts(t)) {
-      times = source(where, 't', t, 1, 'element');
-    } else {
-      throw new TypeError(`${where}: t must be a number, or one number per element (a Float64Array, a HeapArray or an array), got ${describe(t)}`);
-    }
+    const times = exponents(where, t);
     const n = commonLength(where, [this.#n, b.length, times.length], ['this', 'other', 't']);
     const A = operand({ address: q }, 4, this.#n);
     const B = operand(b.place, 4, b.length);

@@ -41,6 +41,25 @@ test('fromAngleAxis / toAngleAxis, fromMRP / toMRP, fromRodrigues: element by el
   assert.deepEqual(Array.from(rs.equals(rs)), [1, 1, 1, 1]);
 });
 
+test('power and applyInverse: element by element as the single values', () => {
+  const rs = RotationArray.fromAngleAxis(angleAxis);
+  const half = rs.power(0.5);
+  singles.forEach((r, i) => assert.deepEqual(half.at(i).toQuaternion(), r.power(0.5).toQuaternion()));
+  const each = rs.power([2, -1, 3, 0]);
+  [2, -1, 3, 0].forEach((t, i) => assert.deepEqual(each.at(i).toQuaternion(), singles[i].power(t).toQuaternion()));
+  // A quarter turn about z squared: a half turn, w = 0 by hand, up to the
+  // rounding of pi/2 and of the exp (a few 1e-16).
+  assert.ok(Math.abs(rs.power(2).at(0).toQuaternion()[0]) < 5e-16);
+  const v = [1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 2, 3];
+  const back = rs.applyInverse(v);
+  singles.forEach((r, i) => assert.deepEqual(Array.from(back.subarray(3 * i, 3 * i + 3)), r.applyInverse(v.slice(3 * i, 3 * i + 3))));
+  // The quarter turn about z undone on x: x goes to -y.
+  assert.deepEqual(Array.from(rs.applyInverse([1, 0, 0]).subarray(0, 3)).map((x) => Math.round(x * 1e12) / 1e12 + 0), [0, -1, 0]);
+  assert.throws(() => rs.power(NaN), /t must be a finite number, got NaN/);
+  assert.throws(() => rs.power([1, 2]), TypeError);
+  assert.throws(() => rs.power(1e308), /overflows a double: t = 1e\+308/);
+});
+
 test('the container tools: identity, concat, slice, take, set, iteration', () => {
   const rs = RotationArray.fromAngleAxis(angleAxis);
   assert.deepEqual(Array.from(RotationArray.identity(2).toQuaternions()), [1, 0, 0, 0, 1, 0, 0, 0]);
