@@ -176,7 +176,8 @@ export declare class Rotation {
   static fromAngleAxis(angle: number, axis: NumberList, options?: DegreesOption): Rotation;
   /** The Euler vector theta * v. */
   static fromRotationVector(e: NumberList, options?: DegreesOption): Rotation;
-  static fromEuler(seq: EulerSequence, angles: NumberList, options?: DegreesOption): Rotation;
+  /** seq: 1 to 3 axis letters (SciPy's rule); angles: one per letter (a number for one letter). */
+  static fromEuler(seq: EulerSequence, angles: NumberList | number, options?: DegreesOption): Rotation;
   /** Modified Rodrigues parameters p = axis * tan(angle/4); any finite p (|p| > 1 is the shadow of the same rotation). */
   static fromMRP(p: NumberList): Rotation;
   /** Rodrigues (Gibbs) vector g = axis * tan(angle/2); any finite g. */
@@ -266,7 +267,7 @@ export declare class RotationArray {
   static fromMatrices(m: NumberList, options?: MatrixOptions): RotationArray;
   /** e: 3 numbers per rotation, the Euler vector theta * v. */
   static fromRotationVectors(e: NumberList, options?: DegreesOption): RotationArray;
-  /** angles: 3 numbers per rotation in the order of seq. */
+  /** angles: one number per letter of seq (1 to 3) per rotation, in its order. */
   static fromEuler(seq: EulerSequence, angles: NumberList, options?: DegreesOption): RotationArray;
   static fromRotations(rotations: readonly Rotation[]): RotationArray;
 

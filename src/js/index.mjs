@@ -328,8 +328,14 @@ export class Rotation {
     const where = 'Rotation.fromEuler';
     requireCore(where);
     const { degrees } = readOptions(where, options, DEGREES_DEFAULT);
-    const { axes, intrinsic } = parseSequence(where, seq);
-    write(core.inIndex, check.vector(where, 'angles', angles, 3));
+    const { axes, intrinsic, count } = parseSequence(where, seq, true);
+    // One axis: a plain number is its angle too, as SciPy's from_euler('z', a).
+    const list = count === 1 && typeof angles === 'number' ? [angles] : angles;
+    if (count < 3 && Array.isArray(list) && list.length !== count) {
+      throw new TypeError(`${where}: angles must be an array of ${count} numbers, one per axis of seq ${describe(seq)}, got ${describe(angles)}`);
+    }
+    const given = check.vector(where, 'angles', list, count);
+    write(core.inIndex, [given[0], count > 1 ? given[1] : 0, count > 2 ? given[2] : 0]);
     const s = core.from_euler(axes[0], axes[1], axes[2], intrinsic, core.inAddress, 1,
       degrees ? DEG : 1, core.outAddress);
     if (s !== Status.ok) throw coreError(where, 'angles', s, angles);

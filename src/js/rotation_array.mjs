@@ -277,14 +277,21 @@ export class RotationArray {
       (c, i, n, o) => c.from_rotation_vectors(i, n, scale, o));
   }
 
-  /** angles: 3 numbers per rotation, in the order of seq (see Rotation.fromEuler). */
+  /** angles: one number per axis of seq (1 to 3) per rotation, in its order (see Rotation.fromEuler). */
   static fromEuler(seq, angles, options) {
     const where = 'RotationArray.fromEuler';
     const { degrees } = readOptions(where, options, { degrees: false });
-    const { axes, intrinsic } = parseSequence(where, seq);
-    const data = flat(where, 'angles', angles, 3, 'angle triple');
+    const { axes, intrinsic, count } = parseSequence(where, seq, true);
+    const what = ['angle', 'angle pair', 'angle triple'][count - 1];
+    let data = flat(where, 'angles', angles, count, what);
+    if (count < 3) { // completed to triples: the added axes turn by 0 (parseSequence)
+      const n = data.length / count;
+      const triples = new Float64Array(3 * n);
+      for (let i = 0; i < n; ++i) for (let k = 0; k < count; ++k) triples[3 * i + k] = data[count * i + k];
+      data = triples;
+    }
     const scale = degrees ? DEG : 1;
-    return RotationArray.#build(where, 'angles', 'angle triple', data, 3,
+    return RotationArray.#build(where, 'angles', what, data, 3,
       (c, i, n, o) => c.from_euler(axes[0], axes[1], axes[2], intrinsic, i, n, scale, o));
   }
 

@@ -252,22 +252,31 @@ const AXIS = { x: 0, y: 1, z: 2 };
 /**
  * SciPy's rule: three letters of x, y, z; lower case = extrinsic (fixed
  * axes), upper case = intrinsic (moving axes); no axis twice in a row.
+ * short: also 1 or 2 letters (fromEuler, as SciPy's from_euler). The
+ * sequence is then completed to three axes, rotated by 0 (an exact identity
+ * factor), and `count` is the number of letters given.
  */
-export function parseSequence(where, seq) {
+export function parseSequence(where, seq, short = false) {
+  const letters = short ? '1 to 3 axis letters' : '3 axis letters';
   if (typeof seq !== 'string') {
-    throw new TypeError(`${where}: seq must be a string of 3 axis letters such as 'ZYX' or 'xyz', got ${describe(seq)}`);
+    throw new TypeError(`${where}: seq must be a string of ${letters} such as 'ZYX' or 'xyz', got ${describe(seq)}`);
   }
   const lower = seq.toLowerCase();
-  if (seq.length !== 3 || !/^[xyz]{3}$/.test(lower)) {
-    throw new RangeError(`${where}: seq must be 3 letters of x, y, z, got ${describe(seq)}`);
+  if (!(short ? /^[xyz]{1,3}$/ : /^[xyz]{3}$/).test(lower)) {
+    throw new RangeError(`${where}: seq must be ${short ? '1 to 3' : '3'} letters of x, y, z, got ${describe(seq)}`);
   }
   const intrinsic = seq === seq.toUpperCase();
   if (!intrinsic && seq !== lower) {
     throw new RangeError(`${where}: seq ${describe(seq)} mixes cases; use lower case for extrinsic (fixed axes) or upper case for intrinsic (moving axes)`);
   }
-  const axes = [AXIS[lower[0]], AXIS[lower[1]], AXIS[lower[2]]];
-  if (axes[0] === axes[1] || axes[1] === axes[2]) {
-    throw new RangeError(`${where}: seq ${describe(seq)} repeats an axis in consecutive positions`);
+  const axes = Array.from(lower, (a) => AXIS[a]);
+  for (let k = 1; k < axes.length; ++k) {
+    if (axes[k] === axes[k - 1]) {
+      throw new RangeError(`${where}: seq ${describe(seq)} repeats an axis in consecutive positions`);
+    }
   }
-  return { axes, intrinsic };
+  const count = axes.length;
+  if (count === 1) axes.push((axes[0] + 1) % 3);
+  if (count < 3) axes.push(axes[0]); // differs from axes[1]
+  return { axes, intrinsic, count };
 }

@@ -63,7 +63,7 @@ test('fromAngleAxis, fromRotationVector, fromEuler', () => {
   throwsWith(() => Rotation.fromRotationVector([0, -Infinity, 0]), RangeError, /e\[1\]/);
   throwsWith(() => Rotation.fromRotationVector([1.5e308, 1.5e308, 0]), RangeError, /length of e overflows/);
   assert.ok(Rotation.fromRotationVector([1e308, 1e308, 1e308]).toQuaternion().every(Number.isFinite));
-  throwsWith(() => Rotation.fromEuler('xyw', [0, 0, 0]), RangeError, /seq must be 3 letters of x, y, z, got "xyw"/);
+  throwsWith(() => Rotation.fromEuler('xyw', [0, 0, 0]), RangeError, /seq must be 1 to 3 letters of x, y, z, got "xyw"/);
   throwsWith(() => Rotation.fromEuler('xYz', [0, 0, 0]), RangeError, /mixes cases/);
   throwsWith(() => Rotation.fromEuler('xxy', [0, 0, 0]), RangeError, /repeats an axis/);
   throwsWith(() => Rotation.fromEuler(3, [0, 0, 0]), TypeError, /seq must be a string/);

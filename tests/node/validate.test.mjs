@@ -86,10 +86,14 @@ test('options: defaults when absent, unknown or mistyped keys refused, undefined
 });
 
 test('Euler sequences: SciPy\'s rule', () => {
-  assert.deepEqual(parseSequence('f', 'xyz'), { axes: [0, 1, 2], intrinsic: false });
-  assert.deepEqual(parseSequence('f', 'ZYX'), { axes: [2, 1, 0], intrinsic: true });
-  assert.deepEqual(parseSequence('f', 'yzy'), { axes: [1, 2, 1], intrinsic: false }); // proper Euler: the first axis again, not in a row
+  assert.deepEqual(parseSequence('f', 'xyz'), { axes: [0, 1, 2], intrinsic: false, count: 3 });
+  assert.deepEqual(parseSequence('f', 'ZYX'), { axes: [2, 1, 0], intrinsic: true, count: 3 });
+  assert.deepEqual(parseSequence('f', 'yzy'), { axes: [1, 2, 1], intrinsic: false, count: 3 }); // proper Euler: the first axis again, not in a row
   assert.throws(() => parseSequence('f', 'xy'), /f: seq must be 3 letters of x, y, z, got "xy"/);
+  // fromEuler's short sequences: completed to three axes whose added angles are 0.
+  assert.deepEqual(parseSequence('f', 'zx', true), { axes: [2, 0, 2], intrinsic: false, count: 2 });
+  assert.deepEqual(parseSequence('f', 'Y', true), { axes: [1, 2, 1], intrinsic: true, count: 1 });
+  assert.throws(() => parseSequence('f', 'xyzx', true), /f: seq must be 1 to 3 letters of x, y, z, got "xyzx"/);
   assert.throws(() => parseSequence('f', 'xyzx'), /got "xyzx"/);
   assert.throws(() => parseSequence('f', 'xyy'), /f: seq "xyy" repeats an axis in consecutive positions/);
   assert.throws(() => parseSequence('f', 'XXY'), /repeats an axis/);
