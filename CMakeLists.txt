@@ -70,7 +70,9 @@ add_library(rotcalc_core STATIC
   src/core/lie.cpp
   src/core/explain.cpp
   src/core/frames.cpp
-  src/core/keyframes.cpp)
+  src/core/keyframes.cpp
+  src/core/davenport.cpp
+  src/core/groups.cpp)
 target_include_directories(rotcalc_core PUBLIC src)
 target_link_libraries(rotcalc_core PUBLIC ${EIGEN_TARGET})
 # No heap in Eigen's fixed-size paths; make any accidental dynamic use loud.
@@ -125,7 +127,9 @@ if(EMSCRIPTEN)
   target_link_options(rotcalc_wasm_web PRIVATE ${ROTCALC_WASM_LINK_OPTIONS} -sDYNAMIC_EXECUTION=0)
   # The page has no keyframe interpolation (Slerp, RotationSpline): without
   # their bindings the linker drops their code, 6.4 KB of the page's gzip.
-  target_compile_definitions(rotcalc_wasm_web PRIVATE ROTCALC_KEYFRAMES=0)
+  # Nor Davenport angles, rotation groups and reduce (the page does not offer them).
+  target_compile_definitions(rotcalc_wasm_web PRIVATE ROTCALC_KEYFRAMES=0 ROTCALC_DAVENPORT=0
+                                                      ROTCALC_GROUPS=0)
   set_target_properties(rotcalc_wasm_web PROPERTIES
     OUTPUT_NAME rotcalc_wasm
     SUFFIX ".mjs"
@@ -164,7 +168,9 @@ else()
       tests/native/test_explain.cpp
       tests/native/test_frames.cpp
       tests/native/test_robust_numerics.cpp
-      tests/native/test_keyframes.cpp)
+      tests/native/test_keyframes.cpp
+      tests/native/test_davenport.cpp
+      tests/native/test_groups.cpp)
     target_link_libraries(rotcalc_native_tests PRIVATE rotcalc_core GTest::gtest_main)
     if(ROTCALC_SANITIZE)
       foreach(t rotcalc_core rotcalc_native_tests)

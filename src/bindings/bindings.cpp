@@ -10,13 +10,22 @@
 #include <vector>
 
 #include "core/batch.hpp"
+#include "core/davenport.hpp"
 #include "core/explain.hpp"
 #include "core/frames.hpp"
+#include "core/groups.hpp"
 #include "core/keyframes.hpp"
 
 // 0 in the page's build (CMakeLists.txt), which has no keyframe interpolation.
 #ifndef ROTCALC_KEYFRAMES
 #define ROTCALC_KEYFRAMES 1
+#endif
+// 0 in the page's build too: no Davenport angles, no rotation groups.
+#ifndef ROTCALC_DAVENPORT
+#define ROTCALC_DAVENPORT 1
+#endif
+#ifndef ROTCALC_GROUPS
+#define ROTCALC_GROUPS 1
 #endif
 
 namespace {
@@ -178,7 +187,7 @@ int change_basis(Address q, std::size_t n, Address P, Address Q, double toleranc
   return report(rotcalc::change_basis(in(q), n, in(P), in(Q), tolerance, out(o)));
 }
 
-#if ROTCALC_KEYFRAMES
+#if ROTCALC_KEYFRAMES || ROTCALC_GROUPS
 // Keyframes hold all their times and rotations at once (a spline couples
 // them all): a second buffer that grows to the largest set asked for and is
 // reused, so only the first use of a larger set grows the heap.
@@ -242,8 +251,37 @@ EMSCRIPTEN_BINDINGS(rotcalc) {
   function("basis_between", &basis_between);
   function("change_basis", &change_basis);
 
-#if ROTCALC_KEYFRAMES
+#if ROTCALC_KEYFRAMES || ROTCALC_GROUPS
   function("workspace_address", &workspace_address);
+#endif
+#if ROTCALC_DAVENPORT
+  // axes: 9 doubles (n1, n2, n3). Errors: error_index() names the axis (or
+  // the pair), error_detail(0) the cosine of a non-orthogonal pair.
+  function("from_davenport", +[](Address axes, bool intrinsic, Address angles, std::size_t n,
+                                 double scale, Address q) {
+    return report(rotcalc::from_davenport(in(axes), intrinsic, in(angles), n, scale, out(q)));
+  });
+  function("to_davenport", +[](Address axes, bool intrinsic, Address q, std::size_t n,
+                               double scale, Address o, Address gimbal_lock) {
+    return report(rotcalc::to_davenport(in(axes), intrinsic, in(q), n, scale, out(o),
+                                        maybe_out(gimbal_lock)));
+  });
+#endif
+#if ROTCALC_GROUPS
+  // kind: the group's letter as its character code.
+  function("group_size", +[](int kind, std::size_t order) {
+    return rotcalc::group_size(static_cast<char>(kind), order);
+  });
+  function("group_elements", +[](int kind, std::size_t order, int axis, std::size_t first,
+                                 std::size_t count, Address q) {
+    return report(rotcalc::group_elements(static_cast<char>(kind), order, axis, first, count, out(q)));
+  });
+  function("reduce", +[](Address p, std::size_t m, Address left, std::size_t nl, Address right,
+                         std::size_t nr, Address reduced, Address li, Address ri) {
+    rotcalc::reduce(in(p), m, in(left), nl, in(right), nr, out(reduced), out(li), out(ri));
+  });
+#endif
+#if ROTCALC_KEYFRAMES
   function("check_times", +[](Address t, std::size_t n) { return report(rotcalc::check_times(in(t), n)); });
   function("segment_rotation_vectors", +[](Address q, std::size_t n, Address r) {
     rotcalc::segment_rotation_vectors(in(q), n, out(r));

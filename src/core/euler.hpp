@@ -86,32 +86,13 @@ inline double euler_wrap(double a) {  // into [-pi, pi]; a is within [-2 pi, 2 p
   return a;
 }
 
-ROTCALC_PER_ELEMENT EulerAngles euler_angles(const EulerSequence& seq, const Quaternion& q) {
-  // The method is stated for extrinsic sequences; an intrinsic sequence is
-  // the extrinsic one with axes and angles reversed.
-  const bool extrinsic = !seq.intrinsic;
-  int i = extrinsic ? seq.axes[0] : seq.axes[2];
-  int j = seq.axes[1];
-  int k = extrinsic ? seq.axes[2] : seq.axes[0];
-  const bool symmetric = i == k;
-  if (symmetric) k = 3 - i - j;  // the axis the sequence does not use
-  const int sign = (i - j) * (j - k) * (k - i) / 2;  // +1 even permutation, -1 odd
-
-  double a, b, c, d;
-  if (symmetric) {
-    a = q.w;
-    b = euler_component(q, i);
-    c = euler_component(q, j);
-    d = euler_component(q, k) * sign;
-  } else {
-    // Tait-Bryan: rotate the quaternion by pi/2 about axis j, which maps the
-    // sequence to a proper one; the middle angle is shifted back by pi/2 below.
-    a = q.w - euler_component(q, j);
-    b = euler_component(q, i) + euler_component(q, k) * sign;
-    c = euler_component(q, j) + q.w;
-    d = euler_component(q, k) * sign - euler_component(q, i);
-  }
-
+// The step shared by Euler and Davenport angles: from the permuted
+// quaternion (a, b, c, d) (Bernardes & Viollet), the middle angle
+// 2 atan2(|(c, d)|, |(a, b)|) in [0, pi], the gimbal-lock flag, and the
+// outer angles, first and third in the order of an extrinsic sequence
+// (swapped for an intrinsic one). Not yet shifted or wrapped.
+ROTCALC_PER_ELEMENT EulerAngles angles_from_permuted(double a, double b, double c, double d,
+                                                    bool extrinsic) {
   const int first = extrinsic ? 0 : 2, third = extrinsic ? 2 : 0;
   EulerAngles out;
   Vector3& angle = out.angles;
@@ -145,6 +126,38 @@ ROTCALC_PER_ELEMENT EulerAngles euler_angles(const EulerSequence& seq, const Qua
     angle[first] = fast_atan2(b * c - a * d, a * c + b * d);
     angle[third] = fast_atan2(b * c + a * d, a * c - b * d);
   }
+  return out;
+}
+
+ROTCALC_PER_ELEMENT EulerAngles euler_angles(const EulerSequence& seq, const Quaternion& q) {
+  // The method is stated for extrinsic sequences; an intrinsic sequence is
+  // the extrinsic one with axes and angles reversed.
+  const bool extrinsic = !seq.intrinsic;
+  int i = extrinsic ? seq.axes[0] : seq.axes[2];
+  int j = seq.axes[1];
+  int k = extrinsic ? seq.axes[2] : seq.axes[0];
+  const bool symmetric = i == k;
+  if (symmetric) k = 3 - i - j;  // the axis the sequence does not use
+  const int sign = (i - j) * (j - k) * (k - i) / 2;  // +1 even permutation, -1 odd
+
+  double a, b, c, d;
+  if (symmetric) {
+    a = q.w;
+    b = euler_component(q, i);
+    c = euler_component(q, j);
+    d = euler_component(q, k) * sign;
+  } else {
+    // Tait-Bryan: rotate the quaternion by pi/2 about axis j, which maps the
+    // sequence to a proper one; the middle angle is shifted back by pi/2 below.
+    a = q.w - euler_component(q, j);
+    b = euler_component(q, i) + euler_component(q, k) * sign;
+    c = euler_component(q, j) + q.w;
+    d = euler_component(q, k) * sign - euler_component(q, i);
+  }
+
+  const int third = extrinsic ? 2 : 0;
+  EulerAngles out = angles_from_permuted(a, b, c, d, extrinsic);
+  Vector3& angle = out.angles;
   if (!symmetric) {
     angle[third] *= sign;
     angle[1] -= 0.5 * euler_pi;

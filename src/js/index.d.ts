@@ -71,6 +71,16 @@ export interface EulerOptions extends DegreesOption {
   alternative?: boolean;
 }
 
+/** Davenport angles: about fixed axes ('extrinsic') or moving ones ('intrinsic'). */
+export type DavenportOrder = 'extrinsic' | 'intrinsic';
+
+/** What Rotation.reduce returns: the reduced rotation and the indices of its factors. */
+export interface Reduced {
+  rotation: Rotation;
+  left: number | null;
+  right: number | null;
+}
+
 export interface EulerAngles {
   /** First and third in [-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler). */
   angles: Vector3;
@@ -178,6 +188,10 @@ export declare class Rotation {
   static fromRotationVector(e: NumberList, options?: DegreesOption): Rotation;
   /** seq: 1 to 3 axis letters (SciPy's rule); angles: one per letter (a number for one letter). */
   static fromEuler(seq: EulerSequence, angles: NumberList | number, options?: DegreesOption): Rotation;
+  /** Davenport angles: about axes[0], axes[1], axes[2] (consecutive ones orthogonal), fixed or moving. */
+  static fromDavenport(axes: readonly NumberList[], order: DavenportOrder, angles: NumberList, options?: DegreesOption): Rotation;
+  /** 'I' (60), 'O' (24), 'T' (12), 'Cn' (n), 'Dn' (2n) in SciPy's order; axis: the main axis of Cn and Dn. */
+  static createGroup(group: string, axis?: 'X' | 'Y' | 'Z' | 'x' | 'y' | 'z'): RotationArray;
   /** Modified Rodrigues parameters p = axis * tan(angle/4); any finite p (|p| > 1 is the shadow of the same rotation). */
   static fromMRP(p: NumberList): Rotation;
   /** Rodrigues (Gibbs) vector g = axis * tan(angle/2); any finite g. */
@@ -210,6 +224,10 @@ export declare class Rotation {
   /** Norm in [0, pi] (or [0, 180]). */
   toRotationVector(options?: DegreesOption): Vector3;
   toEuler(seq: EulerSequence, options?: EulerOptions): EulerAngles;
+  /** Davenport angles about axes; ranges and gimbal lock as toEuler (middle angle from -lambda). */
+  toDavenport(axes: readonly NumberList[], order: DavenportOrder, options?: DegreesOption): EulerAngles;
+  /** The l * this * r of least angle, l from left and r from right (identity and index null when left out). */
+  reduce(options?: { left?: RotationArray | Rotation; right?: RotationArray | Rotation }): Reduced;
   /** Modified Rodrigues parameters, the shorter of the two: |p| = tan(angle/4) <= 1. */
   toMRP(): Vector3;
   /** Rodrigues (Gibbs) vector axis * tan(angle/2); a half turn has none: RangeError. */

@@ -9,6 +9,8 @@ import { check, describe, parseSequence, readOptions } from './validate.mjs';
 import { RotationArray, connect } from './rotation_array.mjs';
 import { conventionPairs, isPreset, presetList } from './frames.mjs';
 import { RotationSpline, Slerp, connectKeyframes } from './keyframes.mjs';
+import { connectDavenport, fromDavenport, toDavenport } from './davenport.mjs';
+import { connectGroups, createGroup, reduceQuaternions } from './groups.mjs';
 
 export const version = '0.1.0';
 
@@ -209,7 +211,7 @@ export class Rotation {
   // a Rotation from a canonical unit quaternion, and a Rotation's quaternion
   // copied into an array. Not reachable from outside the package.
   static {
-    connect({
+    const parts = {
       core: () => core,
       Status,
       coreError,
@@ -223,7 +225,10 @@ export class Rotation {
         array[offset + 2] = r.#y;
         array[offset + 3] = r.#z;
       },
-    });
+    };
+    connect(parts);
+    connectDavenport(parts);
+    connectGroups({ ...parts, RotationArray });
   }
 
   /** @private Use the static constructors. */
@@ -340,6 +345,25 @@ export class Rotation {
       degrees ? DEG : 1, core.outAddress);
     if (s !== Status.ok) throw coreError(where, 'angles', s, angles);
     return readQuaternion();
+  }
+
+  /**
+   * Davenport angles (SciPy's from_davenport): about axes[0] by angles[0],
+   * then axes[1], then axes[2]; order 'extrinsic' (fixed axes) or
+   * 'intrinsic' (moving axes). axes: three non-zero vectors (normalised),
+   * each consecutive pair orthogonal (|cos| < 1e-7).
+   */
+  static fromDavenport(axes, order, angles, options) {
+    return fromDavenport(axes, order, angles, options);
+  }
+
+  /**
+   * The rotation group `group` as a RotationArray, in SciPy's order:
+   * 'I' (icosahedral, 60), 'O' (octahedral, 24), 'T' (tetrahedral, 12),
+   * 'Cn' (cyclic, n), 'Dn' (dihedral, 2n); axis: the main axis of Cn and Dn.
+   */
+  static createGroup(group, axis = 'Z') {
+    return createGroup(group, axis);
   }
 
   /**
@@ -688,6 +712,28 @@ export class Rotation {
     const h = core.heap;
     const o = core.outIndex;
     return { angles: [h[o], h[o + 1], h[o + 2]], gimbalLock: h[o + 3] === 1 };
+  }
+
+  /**
+   * { angles, gimbalLock }: the Davenport angles about `axes` (see
+   * fromDavenport), SciPy's as_davenport. Ranges as toEuler's: first and
+   * third in [-pi, pi]; the middle in [-lambda, pi - lambda], lambda the
+   * angle from axes[0] to axes[2] about axes[1] (pi/2 for three orthogonal
+   * axes: [-pi/2, pi/2]; 0 when axes[2] = axes[0]: [0, pi]).
+   */
+  toDavenport(axes, order, options) {
+    return toDavenport(this, axes, order, options);
+  }
+
+  /**
+   * { rotation, left, right }: of all l * this * r with l from options.left
+   * and r from options.right (RotationArrays, e.g. createGroup's; a side
+   * left out is the identity, its index null), the one of least angle and
+   * the indices of its l and r (the first such pair), as SciPy's reduce.
+   */
+  reduce(options) {
+    const { q, left, right } = reduceQuaternions('Rotation.reduce', Float64Array.of(this.#w, this.#x, this.#y, this.#z), options);
+    return { rotation: new Rotation(token, q[0], q[1], q[2], q[3]), left: left ? left[0] : null, right: right ? right[0] : null };
   }
 
   inverse() {

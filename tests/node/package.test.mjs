@@ -19,10 +19,13 @@ const S = Math.SQRT1_2;
 // and typed matrices made it 103 KB, the coordinate conventions 105.5 KB on
 // their own; 128 KB packed left room for them together. Keyframe
 // interpolation (Slerp, RotationSpline: 12 KB of .wasm, 2 KB of JS) made it
-// 132.9 KB. Shipping the .wasm beside the module instead of as base64 would
-// free about 15 KB.
-const MAX_PACKED = 136 * 1024;
-const MAX_UNPACKED = 400 * 1024;
+// 132.9 KB. Davenport angles, rotation groups and reduce (15.9 KB more
+// .wasm, 5.3 KB of it gzipped as base64; 3.8 KB of JS and 1.9 KB of d.ts,
+// CHANGELOG and facade gzipped) made it
+// 143.9 KB packed, 424.9 KB unpacked. Shipping the .wasm beside the module
+// instead of as base64 would free about 15 KB.
+const MAX_PACKED = 145 * 1024;
+const MAX_UNPACKED = 428 * 1024;
 
 function run(file, cwd = project.app) {
   const r = spawnSync(process.execPath, [file], { cwd, encoding: 'utf8' });

@@ -2,7 +2,7 @@
 // name of index.d.ts; the @ts-expect-error lines must fail to type-check.
 import { init, version, so3, Rotation, RotationArray, type AngleAxisPairs, type EulerAngles, type EulerFamily, type Matrix3,
   type MatrixInspection, type NearestRotation, type RotationExplanation, type VectorAlignment, type SO3, type Vector3,
-  frames, type Frames, type BasisChange, type ConventionInfo, type Convention } from 'rotcalc';
+  frames, type Frames, type BasisChange, type ConventionInfo, type Convention, type DavenportOrder, type Reduced } from 'rotcalc';
 
 async function main(): Promise<void> {
   const lib = await init();
@@ -39,6 +39,18 @@ async function main(): Promise<void> {
   const fixed: 'sum' | 'difference' = fam.fixed;
   console.log(det, qn, branch, parts, fixed, ex.trace, ex.sinAxis, fam.value);
   console.log(v, q, m, aa, kind, rv, lock, moved, angle, same, json, a.toString());
+
+  // Short Euler sequences, Davenport angles, groups and reduce.
+  const short: Rotation = R.fromEuler('zx', [1, 2]).multiply(R.fromEuler('z', 1));
+  const order: DavenportOrder = 'intrinsic';
+  const axes = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+  const dav: EulerAngles = R.fromDavenport(axes, order, [1, 2, 3], { degrees: true }).toDavenport(axes, 'extrinsic');
+  const group: RotationArray = R.createGroup('D3', 'x');
+  const red: Reduced = short.reduce({ left: group, right: R.identity() });
+  const li: number | null = red.left;
+  console.log(dav.gimbalLock, red.rotation, li, red.right);
+  // @ts-expect-error order is 'extrinsic' or 'intrinsic'
+  R.fromDavenport(axes, 'fixed', [1, 2, 3]);
 
   // MRP and Gibbs vectors, and the operations.
   const p: Vector3 = R.fromMRP([0, 0, 0.4]).toMRP();
