@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <vector>
+#include <cstdlib>
 
 #include "core/batch.hpp"
 #include "core/davenport.hpp"
@@ -16,16 +17,11 @@
 #include "core/groups.hpp"
 #include "core/keyframes.hpp"
 
-// 0 in the page's build (CMakeLists.txt), which has no keyframe interpolation.
-#ifndef ROTCALC_KEYFRAMES
-#define ROTCALC_KEYFRAMES 1
-#endif
-// 0 in the page's build too: no Davenport angles, no rotation groups.
-#ifndef ROTCALC_DAVENPORT
-#define ROTCALC_DAVENPORT 1
-#endif
-#ifndef ROTCALC_GROUPS
-#define ROTCALC_GROUPS 1
+// 1 in the calculator page's build (CMakeLists.txt): it uses neither keyframe
+// interpolation, convert(), Davenport angles nor rotation groups, and without
+// their bindings the linker drops their code.
+#ifndef ROTCALC_PAGE
+#define ROTCALC_PAGE 0
 #endif
 
 namespace {
@@ -187,7 +183,7 @@ int change_basis(Address q, std::size_t n, Address P, Address Q, double toleranc
   return report(rotcalc::change_basis(in(q), n, in(P), in(Q), tolerance, out(o)));
 }
 
-#if ROTCALC_KEYFRAMES || ROTCALC_GROUPS
+#if !ROTCALC_PAGE
 // Keyframes hold all their times and rotations at once (a spline couples
 // them all): a second buffer that grows to the largest set asked for and is
 // reused, so only the first use of a larger set grows the heap.
@@ -197,6 +193,32 @@ Address workspace_address(std::size_t doubles) {
   return reinterpret_cast<Address>(workspace.data());
 }
 #endif
+// A representation in one int: kind | axis0 << 4 | axis1 << 6 | axis2 << 8 |
+// intrinsic << 10 (the axes and order matter for Euler angles only).
+rotcalc::Representation representation(int code) {
+  rotcalc::Representation r;
+  r.kind = static_cast<rotcalc::Kind>(code & 15);
+  r.seq = sequence((code >> 4) & 3, (code >> 6) & 3, (code >> 8) & 3, (code >> 10) & 1);
+  return r;
+}
+int convert(int from, Address i, std::size_t n, int to, bool scalar_first, double scale,
+            double tolerance, bool orthonormalize, Address o) {
+  rotcalc::ConvertOptions options;
+  options.scalar_first = scalar_first;
+  options.scale = scale;
+  options.tolerance = tolerance;
+  options.orthonormalize = orthonormalize;
+  return report(
+      rotcalc::convert(representation(from), in(i), n, representation(to), options, out(o)));
+}
+
+// Arrays the caller keeps in WASM memory (the facade's HeapArray and
+// RotationArray's quaternions), 8-byte aligned (WASM SIMD loads need no
+// more); 0 when memory cannot grow that far.
+Address heap_alloc(std::size_t doubles) {
+  return reinterpret_cast<Address>(std::malloc((doubles ? doubles : 1) * 8));
+}
+void heap_free(Address a) { std::free(reinterpret_cast<void*>(a)); }
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(rotcalc) {
@@ -250,11 +272,16 @@ EMSCRIPTEN_BINDINGS(rotcalc) {
   function("apply_checked", &apply_checked);
   function("basis_between", &basis_between);
   function("change_basis", &change_basis);
+#if !ROTCALC_PAGE
+  function("convert", &convert);
+#endif
+  function("heap_alloc", &heap_alloc);
+  function("heap_free", &heap_free);
 
-#if ROTCALC_KEYFRAMES || ROTCALC_GROUPS
+#if !ROTCALC_PAGE
   function("workspace_address", &workspace_address);
 #endif
-#if ROTCALC_DAVENPORT
+#if !ROTCALC_PAGE
   // axes: 9 doubles (n1, n2, n3). Errors: error_index() names the axis (or
   // the pair), error_detail(0) the cosine of a non-orthogonal pair.
   function("from_davenport", +[](Address axes, bool intrinsic, Address angles, std::size_t n,
@@ -267,7 +294,7 @@ EMSCRIPTEN_BINDINGS(rotcalc) {
                                         maybe_out(gimbal_lock)));
   });
 #endif
-#if ROTCALC_GROUPS
+#if !ROTCALC_PAGE
   // kind: the group's letter as its character code.
   function("group_size", +[](int kind, std::size_t order) {
     return rotcalc::group_size(static_cast<char>(kind), order);
@@ -281,7 +308,7 @@ EMSCRIPTEN_BINDINGS(rotcalc) {
     rotcalc::reduce(in(p), m, in(left), nl, in(right), nr, out(reduced), out(li), out(ri));
   });
 #endif
-#if ROTCALC_KEYFRAMES
+#if !ROTCALC_PAGE
   function("check_times", +[](Address t, std::size_t n) { return report(rotcalc::check_times(in(t), n)); });
   function("segment_rotation_vectors", +[](Address q, std::size_t n, Address r) {
     rotcalc::segment_rotation_vectors(in(q), n, out(r));

@@ -7,6 +7,8 @@ export type Vector3 = [number, number, number];
 /** Rows: m[row][col]; R v rotates column vectors v. */
 export type Matrix3 = [Vector3, Vector3, Vector3];
 export type NumberList = ArrayLike<number>;
+export type BatchInput = NumberList | HeapArray;
+export type BatchOut = Float64Array | HeapArray;
 /** A 3x3 nested array of rows, or 9 numbers in row-major order. */
 export type MatrixInput = ArrayLike<ArrayLike<number>> | NumberList;
 
@@ -187,7 +189,7 @@ export declare class Rotation {
   /** The Euler vector theta * v. */
   static fromRotationVector(e: NumberList, options?: DegreesOption): Rotation;
   /** seq: 1 to 3 axis letters (SciPy's rule); angles: one per letter (a number for one letter). */
-  static fromEuler(seq: EulerSequence, angles: NumberList | number, options?: DegreesOption): Rotation;
+  static fromEuler(seq: EulerSequence, angles: BatchInput | number, options?: DegreesOption): Rotation;
   /** Davenport angles: about axes[0], axes[1], axes[2] (consecutive ones orthogonal), fixed or moving. */
   static fromDavenport(axes: readonly NumberList[], order: DavenportOrder, angles: NumberList, options?: DegreesOption): Rotation;
   /** 'I' (60), 'O' (24), 'T' (12), 'Cn' (n), 'Dn' (2n) in SciPy's order; axis: the main axis of Cn and Dn. */
@@ -267,12 +269,10 @@ export declare class Rotation {
 }
 
 /**
- * Many rotations at once, held as N canonical unit quaternions in one
- * Float64Array; the fast path next to Rotation (same core, so element i
- * agrees exactly with the Rotation built from the same input). Immutable;
- * nothing to free. Inputs are flat: Float64Array (or a plain array or another
- * numeric typed array, converted); outputs are new Float64Arrays, or written
- * into `out` (a Float64Array of exactly the output's length) and returned.
+ * Many rotations, held as N canonical unit quaternions in WASM memory (free()
+ * or garbage collection gives it back); element i agrees exactly with the
+ * Rotation built from the same input. Inputs are flat (a HeapArray is read in
+ * place); outputs are new Float64Arrays, or written into `out` and returned.
  * Wrong type, shape or lengths that do not fit together: TypeError. A bad
  * element: RangeError naming its index and values; constructors then return
  * nothing, and apply() may have written the elements of `out` before it.
@@ -280,37 +280,41 @@ export declare class Rotation {
 export declare class RotationArray {
   private constructor();
   /** q: 4 numbers per rotation; each normalised; zero or non-finite -> RangeError. */
-  static fromQuaternions(q: NumberList, options?: QuaternionOrderOption): RotationArray;
+  static fromQuaternions(q: BatchInput, options?: QuaternionOrderOption): RotationArray;
   /** m: 9 numbers per rotation, row-major; accepted and rejected as Rotation.fromMatrix. */
-  static fromMatrices(m: NumberList, options?: MatrixOptions): RotationArray;
+  static fromMatrices(m: BatchInput, options?: MatrixOptions): RotationArray;
   /** e: 3 numbers per rotation, the Euler vector theta * v. */
-  static fromRotationVectors(e: NumberList, options?: DegreesOption): RotationArray;
+  static fromRotationVectors(e: BatchInput, options?: DegreesOption): RotationArray;
   /** angles: one number per letter of seq (1 to 3) per rotation, in its order. */
   static fromEuler(seq: EulerSequence, angles: NumberList, options?: DegreesOption): RotationArray;
   static fromRotations(rotations: readonly Rotation[]): RotationArray;
 
   readonly length: number;
+  /** Whether free() was called. */
+  readonly freed: boolean;
+  /** Give the WASM memory of the quaternions back now; any later use is a TypeError. */
+  free(): void;
   /** Rotation i; negative i counts from the end; outside the array -> RangeError. */
   at(i: number): Rotation;
 
   /** 4 per rotation, canonical; [w, x, y, z] unless { scalarFirst: false }. */
-  toQuaternions(out?: Float64Array): Float64Array;
-  toQuaternions(options?: QuaternionOrderOption, out?: Float64Array): Float64Array;
+  toQuaternions<O extends BatchOut = Float64Array>(out?: O): O;
+  toQuaternions<O extends BatchOut = Float64Array>(options?: QuaternionOrderOption, out?: O): O;
   /** 9 per rotation, row-major. */
-  toMatrices(out?: Float64Array): Float64Array;
+  toMatrices<O extends BatchOut = Float64Array>(out?: O): O;
   /** 3 per rotation, norm in [0, pi] (or degrees). */
-  toRotationVectors(out?: Float64Array): Float64Array;
-  toRotationVectors(options?: DegreesOption, out?: Float64Array): Float64Array;
+  toRotationVectors<O extends BatchOut = Float64Array>(out?: O): O;
+  toRotationVectors<O extends BatchOut = Float64Array>(options?: DegreesOption, out?: O): O;
   /** 3 angles per rotation in the order of seq, ranges as Rotation.toEuler (no gimbal-lock flags). */
-  toEuler(seq: EulerSequence, out?: Float64Array): Float64Array;
-  toEuler(seq: EulerSequence, options?: DegreesOption, out?: Float64Array): Float64Array;
+  toEuler<O extends BatchOut = Float64Array>(seq: EulerSequence, out?: O): O;
+  toEuler<O extends BatchOut = Float64Array>(seq: EulerSequence, options?: DegreesOption, out?: O): O;
 
   /**
    * Rotated vectors, 3 numbers each: 3N numbers, rotation i applied to vector i;
    * 3 numbers (one vector), every rotation applied to it; on an array of
    * length 1, its rotation applied to every vector. out may be vectors itself.
    */
-  apply(vectors: NumberList, out?: Float64Array): Float64Array;
+  apply<O extends BatchOut = Float64Array>(vectors: BatchInput, out?: O): O;
   /** R_this[i] R_other[i] (other applied first); a Rotation or a length-1 array is used for every element. */
   multiply(other: RotationArray | Rotation): RotationArray;
   inverse(): RotationArray;
@@ -318,11 +322,11 @@ export declare class RotationArray {
    * From this (t = 0) to other (t = 1) along the shorter arc. this, other and
    * t each have the common length or 1 (used for every element); any finite t.
    */
-  slerp(other: RotationArray | Rotation, t: number | NumberList): RotationArray;
+  slerp(other: RotationArray | Rotation, t: number | BatchInput): RotationArray;
   /** Rotation angles in [0, pi] (radians): toAngleAxis().angle of each. */
-  magnitudes(out?: Float64Array): Float64Array;
+  magnitudes<O extends BatchOut = Float64Array>(out?: O): O;
   /** The chordal L2 mean (top eigenvector of sum w_i q_i q_i^T); weights >= 0, one per rotation, not all 0. */
-  mean(weights?: NumberList): Rotation;
+  mean(weights?: BatchInput): Rotation;
   /** Each orientation in other coordinate conventions (as Rotation.changeBasis), in one core pass. */
   changeBasis(from: Convention, to: Convention): RotationArray;
   changeBasis(change: ConventionChange): RotationArray;
@@ -433,12 +437,41 @@ export declare class RotationSpline {
   at(t: number, order: 1 | 2): Vector3;
   at(t: NumberList, order: 1 | 2): Float64Array;
 }
+/** `length` doubles in WASM memory; `array` is live (read it again after memory grows). */
+export declare class HeapArray {
+  private constructor();
+  readonly length: number;
+  readonly freed: boolean;
+  readonly array: Float64Array;
+  free(): void;
+  toString(): string;
+}
+
+export interface Memory {
+  alloc(length: number): HeapArray;
+  readonly byteLength: number;
+}
+export declare const memory: Memory;
+
+export type RepresentationKind = 'quaternion' | 'matrix' | 'angleAxis' | 'rotationVector' | 'mrp' | 'rodrigues' | `euler:${string}`;
+export interface ConvertOptions {
+  degrees?: boolean;
+  scalarFirst?: boolean;
+  tolerance?: number;
+  orthonormalize?: boolean;
+}
+/** Many rotations from one representation to another in one core pass. */
+export declare function convert(from: RepresentationKind, input: BatchInput, to: RepresentationKind, options?: ConvertOptions): Float64Array;
+export declare function convert<O extends BatchOut>(from: RepresentationKind, input: BatchInput, to: RepresentationKind, out: O, options?: ConvertOptions): O;
 
 export interface Rotcalc {
   Rotation: typeof Rotation;
   RotationArray: typeof RotationArray;
   Slerp: typeof Slerp;
   RotationSpline: typeof RotationSpline;
+  HeapArray: typeof HeapArray;
+  memory: Memory;
+  convert: typeof convert;
   so3: SO3;
   frames: Frames;
   version: string;
