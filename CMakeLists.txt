@@ -70,7 +70,9 @@ add_library(rotcalc_core STATIC
   src/core/lie.cpp
   src/core/explain.cpp
   src/core/frames.cpp
-  src/core/keyframes.cpp)
+  src/core/keyframes.cpp
+  src/core/davenport.cpp
+  src/core/groups.cpp)
 target_include_directories(rotcalc_core PUBLIC src)
 target_link_libraries(rotcalc_core PUBLIC ${EIGEN_TARGET})
 # No heap in Eigen's fixed-size paths; make any accidental dynamic use loud.
@@ -126,9 +128,9 @@ if(EMSCRIPTEN)
   add_executable(rotcalc_wasm_web src/bindings/bindings.cpp)
   target_link_libraries(rotcalc_wasm_web PRIVATE rotcalc_core)
   target_link_options(rotcalc_wasm_web PRIVATE ${ROTCALC_WASM_LINK_OPTIONS} -sDYNAMIC_EXECUTION=0)
-  # The page uses neither keyframe interpolation (Slerp, RotationSpline) nor
-  # convert(): without their bindings the linker drops their code (6.4 KB of
-  # the page's gzip for the keyframes).
+  # The page uses neither keyframe interpolation (Slerp, RotationSpline),
+  # convert(), Davenport angles nor rotation groups: without their bindings
+  # the linker drops their code (6.4 KB of the page's gzip for the keyframes).
   target_compile_definitions(rotcalc_wasm_web PRIVATE ROTCALC_PAGE=1)
   set_target_properties(rotcalc_wasm_web PROPERTIES
     OUTPUT_NAME rotcalc_wasm
@@ -168,7 +170,9 @@ else()
       tests/native/test_explain.cpp
       tests/native/test_frames.cpp
       tests/native/test_robust_numerics.cpp
-      tests/native/test_keyframes.cpp)
+      tests/native/test_keyframes.cpp
+      tests/native/test_davenport.cpp
+      tests/native/test_groups.cpp)
     target_link_libraries(rotcalc_native_tests PRIVATE rotcalc_core GTest::gtest_main)
     if(ROTCALC_SANITIZE)
       foreach(t rotcalc_core rotcalc_native_tests)

@@ -39,14 +39,16 @@ for (const f of ['dist/web/rotcalc_wasm.mjs', 'dist/web/rotcalc_wasm.wasm']) {
 }
 
 // The facade (src/js/index.mjs) imports '../../dist/rotcalc_wasm.mjs': give
-// the page web/wasm.mjs instead, and its keyframes (absent from the page's
-// WASM build) web/no-keyframes.mjs. Nothing else is redirected.
+// the page web/wasm.mjs instead, its keyframes (absent from the page's
+// WASM build) web/no-keyframes.mjs, and its Davenport angles and rotation
+// groups (absent too) web/no-davenport-groups.mjs. Nothing else is redirected.
 const pageCore = {
   name: 'rotcalc-page-core',
   setup(build) {
     build.onResolve({ filter: /\/dist\/rotcalc_wasm\.mjs$/ }, () => ({ path: join(root, 'web', 'wasm.mjs') }));
     // No keyframe interpolation in the page (its WASM build leaves it out too).
     build.onResolve({ filter: /^\.\/keyframes\.mjs$/ }, () => ({ path: join(root, 'web', 'no-keyframes.mjs') }));
+    build.onResolve({ filter: /^\.\/(davenport|groups)\.mjs$/ }, () => ({ path: join(root, 'web', 'no-davenport-groups.mjs') }));
   },
 };
 

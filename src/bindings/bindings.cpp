@@ -11,13 +11,15 @@
 #include <cstdlib>
 
 #include "core/batch.hpp"
+#include "core/davenport.hpp"
 #include "core/explain.hpp"
 #include "core/frames.hpp"
+#include "core/groups.hpp"
 #include "core/keyframes.hpp"
 
 // 1 in the calculator page's build (CMakeLists.txt): it uses neither keyframe
-// interpolation nor convert(), and without their bindings the linker drops
-// their code.
+// interpolation, convert(), Davenport angles nor rotation groups, and without
+// their bindings the linker drops their code.
 #ifndef ROTCALC_PAGE
 #define ROTCALC_PAGE 0
 #endif
@@ -278,6 +280,35 @@ EMSCRIPTEN_BINDINGS(rotcalc) {
 
 #if !ROTCALC_PAGE
   function("workspace_address", &workspace_address);
+#endif
+#if !ROTCALC_PAGE
+  // axes: 9 doubles (n1, n2, n3). Errors: error_index() names the axis (or
+  // the pair), error_detail(0) the cosine of a non-orthogonal pair.
+  function("from_davenport", +[](Address axes, bool intrinsic, Address angles, std::size_t n,
+                                 double scale, Address q) {
+    return report(rotcalc::from_davenport(in(axes), intrinsic, in(angles), n, scale, out(q)));
+  });
+  function("to_davenport", +[](Address axes, bool intrinsic, Address q, std::size_t n,
+                               double scale, Address o, Address gimbal_lock) {
+    return report(rotcalc::to_davenport(in(axes), intrinsic, in(q), n, scale, out(o),
+                                        maybe_out(gimbal_lock)));
+  });
+#endif
+#if !ROTCALC_PAGE
+  // kind: the group's letter as its character code.
+  function("group_size", +[](int kind, std::size_t order) {
+    return rotcalc::group_size(static_cast<char>(kind), order);
+  });
+  function("group_elements", +[](int kind, std::size_t order, int axis, std::size_t first,
+                                 std::size_t count, Address q) {
+    return report(rotcalc::group_elements(static_cast<char>(kind), order, axis, first, count, out(q)));
+  });
+  function("reduce", +[](Address p, std::size_t m, Address left, std::size_t nl, Address right,
+                         std::size_t nr, Address reduced, Address li, Address ri) {
+    rotcalc::reduce(in(p), m, in(left), nl, in(right), nr, out(reduced), out(li), out(ri));
+  });
+#endif
+#if !ROTCALC_PAGE
   function("check_times", +[](Address t, std::size_t n) { return report(rotcalc::check_times(in(t), n)); });
   function("segment_rotation_vectors", +[](Address q, std::size_t n, Address r) {
     rotcalc::segment_rotation_vectors(in(q), n, out(r));

@@ -9,6 +9,8 @@ import { check, describe, parseSequence, readOptions } from './validate.mjs';
 import { HeapArray, RotationArray, connect, convert, memory } from './rotation_array.mjs';
 import { conventionPairs, isPreset, presetList } from './frames.mjs';
 import { RotationSpline, Slerp, connectKeyframes } from './keyframes.mjs';
+import { connectDavenport, fromDavenport, toDavenport } from './davenport.mjs';
+import { connectGroups, createGroup, reduceQuaternions } from './groups.mjs';
 
 export const version = '0.1.0';
 
@@ -209,7 +211,7 @@ export class Rotation {
   // a Rotation from a canonical unit quaternion, and a Rotation's quaternion
   // copied into an array. Not reachable from outside the package.
   static {
-    connect({
+    const parts = {
       core: () => core,
       Status,
       coreError,
@@ -223,7 +225,10 @@ export class Rotation {
         array[offset + 2] = r.#y;
         array[offset + 3] = r.#z;
       },
-    });
+    };
+    connect(parts);
+    connectDavenport(parts);
+    connectGroups({ ...parts, RotationArray });
   }
 
   /** @private Use the static constructors. */
@@ -328,12 +333,37 @@ export class Rotation {
     const where = 'Rotation.fromEuler';
     requireCore(where);
     const { degrees } = readOptions(where, options, DEGREES_DEFAULT);
-    const { axes, intrinsic } = parseSequence(where, seq);
-    write(core.inIndex, check.vector(where, 'angles', angles, 3));
+    const { axes, intrinsic, count } = parseSequence(where, seq, true);
+    // One axis: a plain number is its angle too, as SciPy's from_euler('z', a).
+    const list = count === 1 && typeof angles === 'number' ? [angles] : angles;
+    if (count < 3 && Array.isArray(list) && list.length !== count) {
+      throw new TypeError(`${where}: angles must be an array of ${count} numbers, one per axis of seq ${describe(seq)}, got ${describe(angles)}`);
+    }
+    const given = check.vector(where, 'angles', list, count);
+    write(core.inIndex, [given[0], count > 1 ? given[1] : 0, count > 2 ? given[2] : 0]);
     const s = core.from_euler(axes[0], axes[1], axes[2], intrinsic, core.inAddress, 1,
       degrees ? DEG : 1, core.outAddress);
     if (s !== Status.ok) throw coreError(where, 'angles', s, angles);
     return readQuaternion();
+  }
+
+  /**
+   * Davenport angles (SciPy's from_davenport): about axes[0] by angles[0],
+   * then axes[1], then axes[2]; order 'extrinsic' (fixed axes) or
+   * 'intrinsic' (moving axes). axes: three non-zero vectors (normalised),
+   * each consecutive pair orthogonal (|cos| < 1e-7).
+   */
+  static fromDavenport(axes, order, angles, options) {
+    return fromDavenport(axes, order, angles, options);
+  }
+
+  /**
+   * The rotation group `group` as a RotationArray, in SciPy's order:
+   * 'I' (icosahedral, 60), 'O' (octahedral, 24), 'T' (tetrahedral, 12),
+   * 'Cn' (cyclic, n), 'Dn' (dihedral, 2n); axis: the main axis of Cn and Dn.
+   */
+  static createGroup(group, axis = 'Z') {
+    return createGroup(group, axis);
   }
 
   /**
@@ -682,6 +712,28 @@ export class Rotation {
     const h = core.heap;
     const o = core.outIndex;
     return { angles: [h[o], h[o + 1], h[o + 2]], gimbalLock: h[o + 3] === 1 };
+  }
+
+  /**
+   * { angles, gimbalLock }: the Davenport angles about `axes` (see
+   * fromDavenport), SciPy's as_davenport. Ranges as toEuler's: first and
+   * third in [-pi, pi]; the middle in [-lambda, pi - lambda], lambda the
+   * angle from axes[0] to axes[2] about axes[1] (pi/2 for three orthogonal
+   * axes: [-pi/2, pi/2]; 0 when axes[2] = axes[0]: [0, pi]).
+   */
+  toDavenport(axes, order, options) {
+    return toDavenport(this, axes, order, options);
+  }
+
+  /**
+   * { rotation, left, right }: of all l * this * r with l from options.left
+   * and r from options.right (RotationArrays, e.g. createGroup's; a side
+   * left out is the identity, its index null), the one of least angle and
+   * the indices of its l and r (the first such pair), as SciPy's reduce.
+   */
+  reduce(options) {
+    const { q, left, right } = reduceQuaternions('Rotation.reduce', Float64Array.of(this.#w, this.#x, this.#y, this.#z), options);
+    return { rotation: new Rotation(token, q[0], q[1], q[2], q[3]), left: left ? left[0] : null, right: right ? right[0] : null };
   }
 
   inverse() {

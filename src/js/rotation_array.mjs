@@ -456,13 +456,21 @@ export class RotationArray {
       (c, i, n, o) => c.from_rotation_vectors(i, n, scale, o));
   }
 
-  /** angles: 3 numbers per rotation, in the order of seq (see Rotation.fromEuler). */
+  /** angles: one number per axis of seq (1 to 3) per rotation, in its order (see Rotation.fromEuler). */
   static fromEuler(seq, angles, options) {
     const where = 'RotationArray.fromEuler';
     const { degrees } = readOptions(where, options, { degrees: false });
-    const { axes, intrinsic } = parseSequence(where, seq);
+    const { axes, intrinsic, count } = parseSequence(where, seq, true);
     const scale = degrees ? DEG : 1;
-    return RotationArray.#build(where, 'angles', 'angle triple', angles, 3,
+    let input = angles, what = 'angle triple';
+    if (count < 3) { // completed to triples: the added axes turn by 0 (parseSequence)
+      what = count === 1 ? 'angle' : 'angle pair';
+      const data = flat(where, 'angles', angles, count, what);
+      const n = data.length / count;
+      input = new Float64Array(3 * n);
+      for (let i = 0; i < n; ++i) for (let k = 0; k < count; ++k) input[3 * i + k] = data[count * i + k];
+    }
+    return RotationArray.#build(where, 'angles', what, input, 3,
       (c, i, n, o) => c.from_euler(axes[0], axes[1], axes[2], intrinsic, i, n, scale, o));
   }
 
