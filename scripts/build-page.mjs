@@ -98,7 +98,7 @@ const script = js.outputFiles[0].text.trim();
 const style = css.code.trim();
 const wasm = gzipSync(readFileSync(join(root, 'dist', 'web', 'rotcalc_wasm.wasm')), { level: 9 }).toString('base64');
 // Inline, the text must not end its element early or open a comment state.
-for (const [what, text, bad] of [['script', script, /<\/script|<!--|<script/i], ['style', style, /<\/style/i]]) {
+for (const [what, text, bad] of [['script', script, /<\/script|<!--|<script/i], ['style', style, /<\/style|<!--/i]]) {
   const m = text.match(bad);
   if (m) {
     console.error(`build-page: the ${what} contains "${m[0]}", which cannot be written inline`);
@@ -156,6 +156,10 @@ if (!CHARSET.test(html)) {
 html = html.replace(CHARSET, (m) => `${m}\n<meta http-equiv="Content-Security-Policy" content="${csp}">`);
 
 html = await prerender(html);
+// The markup's comments are for the reader of web/index.html, not the visitor
+// (about 1 KB of the page's gzip). Neither the script nor the style holds
+// "<!--" (checked above), and the WASM block is base64.
+html = html.replace(/<!--[\s\S]*?-->\n?/g, '');
 mkdirSync(out, { recursive: true });
 writeFileSync(join(out, 'index.html'), html);
 const workerScript = worker.outputFiles[0].text;
