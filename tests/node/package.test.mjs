@@ -22,11 +22,12 @@ const S = Math.SQRT1_2;
 // 132.9 KB, heap arrays and convert (with SIMD q -> R) 139.0 KB. Davenport
 // angles, rotation groups and reduce add 15.9 KB of .wasm (5.3 KB of it
 // gzipped as base64), 3.8 KB of JS and 1.9 KB of d.ts, CHANGELOG and facade
-// gzipped: 149.6 KB packed, 443.9 KB unpacked. Shipping the .wasm beside the module instead of as base64 would
-// free about 15 KB (but needs a loader that Node, browsers and bundlers all
-// resolve).
-const MAX_PACKED = 152 * 1024;
-const MAX_UNPACKED = 468 * 1024; // 412.9 KB with heap arrays and convert, 443.9 KB with the above (the CHANGELOG ships too)
+// gzipped: 149.6 KB packed, 443.9 KB unpacked; the batch forms of the
+// single-value methods on RotationArray 151.9 KB and 455.5 KB. Shipping the
+// .wasm beside the module instead of as base64 would free about 15 KB (but
+// needs a loader that Node, browsers and bundlers all resolve).
+const MAX_PACKED = 156 * 1024;
+const MAX_UNPACKED = 468 * 1024; // 455.5 KB now (the CHANGELOG ships too)
 
 function run(file, cwd = project.app) {
   const r = spawnSync(process.execPath, [file], { cwd, encoding: 'utf8' });
