@@ -1127,6 +1127,7 @@ async function main() {
 // starts once that frame is drawn, so its work does not delay it.
 if (prerendered && location.hash.length > 1) document.documentElement.classList.add('from-link');
 (prerendered ? afterFirstFrame().then(main) : main()).catch((e) => {
+  document.documentElement.classList.remove('from-link'); // the message must be seen
   $('#status').textContent = `The calculator could not start: ${e.message}`;
   console.error(e);
 });

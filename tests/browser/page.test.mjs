@@ -707,9 +707,13 @@ test('a core that cannot start is said on the page, not left loading', async () 
   await p.addInitScript(() => {
     WebAssembly.Module = function Module() { throw new WebAssembly.CompileError('SIMD unsupported (test)'); };
   });
-  await p.goto(`${env.url}web/`);
-  await p.waitForFunction(() => /could not start/.test(document.querySelector('#status')?.textContent ?? ''), null, { timeout: 10000 });
-  assert.match(await p.locator('#status').innerText(), /The calculator could not start: .*SIMD unsupported \(test\)/);
+  // From a link too: the link's rotation is hidden until computed, the message is not.
+  for (const link of ['#q=0,0,0,1', '']) { // the link first: a fragment alone would not load the page again
+    await p.goto(`${env.url}web/${link}`);
+    await p.waitForFunction(() => /could not start/.test(document.querySelector('#status')?.textContent ?? ''), null, { timeout: 10000 });
+    assert.match(await p.locator('#status').innerText(), /The calculator could not start: .*SIMD unsupported \(test\)/, link);
+    assert.ok(await p.locator('#status').isVisible(), `the message is visible (${link || 'no link'})`);
+  }
   await ctx.close();
 });
 
