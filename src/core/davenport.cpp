@@ -41,11 +41,7 @@ BatchResult davenport_axes(const double* axes, bool intrinsic, DavenportAxes& ou
   const Quaternion a = about(axes.axis[0], angles[0], unit);
   const Quaternion b = about(axes.axis[1], angles[1], unit);
   const Quaternion c = about(axes.axis[2], angles[2], unit);
-  // As quaternion_from_euler: intrinsic turns multiply on the right.
-  const Quaternion r = axes.intrinsic ? multiply(multiply(a, b), c) : multiply(c, multiply(b, a));
-  Quaternion normalized;
-  normalize(r, normalized);
-  return canonical(normalized);
+  return compose_turns(a, b, c, axes.intrinsic);
 }
 
 [[gnu::noinline]] EulerAngles davenport_from_quaternion(const DavenportAxes& axes,

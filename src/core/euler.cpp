@@ -40,12 +40,7 @@ Status quaternion_from_euler(const EulerSequence& seq, const Vector3& angles, do
   const Quaternion a = elementary(seq.axes[0], angles[0], unit);
   const Quaternion b = elementary(seq.axes[1], angles[1], unit);
   const Quaternion c = elementary(seq.axes[2], angles[2], unit);
-  // Intrinsic: later rotations act in the moving frame, so they multiply on
-  // the right; extrinsic: in the fixed frame, so on the left.
-  const Quaternion r = seq.intrinsic ? multiply(multiply(a, b), c) : multiply(c, multiply(b, a));
-  Quaternion normalized;
-  normalize(r, normalized);
-  q = canonical(normalized);
+  q = compose_turns(a, b, c, seq.intrinsic);
   return Status::ok;
 }
 

@@ -29,6 +29,18 @@ Status quaternion_from_euler(const EulerSequence& seq, const Vector3& angles, Qu
 Status quaternion_from_euler(const EulerSequence& seq, const Vector3& angles, double unit,
                              Quaternion& q);
 
+// Three turns a, b, c (first to last) as one unit canonical quaternion, for
+// Euler and Davenport angles alike. Intrinsic: later rotations act in the
+// moving frame, so they multiply on the right; extrinsic: in the fixed
+// frame, so on the left.
+inline Quaternion compose_turns(const Quaternion& a, const Quaternion& b, const Quaternion& c,
+                                bool intrinsic) {
+  const Quaternion r = intrinsic ? multiply(multiply(a, b), c) : multiply(c, multiply(b, a));
+  Quaternion normalized;
+  normalize(r, normalized);
+  return canonical(normalized);
+}
+
 struct EulerAngles {
   Vector3 angles = Vector3::Zero();
   // The middle angle is within gimbal_lock_band of its singular value

@@ -5,19 +5,11 @@
 // error.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawnSync } from 'node:child_process';
 import { init } from '../../src/js/index.mjs';
+import { scipy } from './helpers.mjs';
 
 const { Rotation } = await init();
-const PYTHON = '/usr/bin/python3';
 const E = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
-
-function scipy(code, input) {
-  const r = spawnSync(PYTHON, ['-c', code], { input: JSON.stringify(input), encoding: 'utf8', maxBuffer: 1 << 26 });
-  if (r.error?.code === 'ENOENT') assert.fail(`${PYTHON} is not installed (./scripts/setup installs python3-scipy)`);
-  assert.equal(r.status, 0, `SciPy failed (./scripts/setup installs python3-scipy):\n${r.stderr}`);
-  return JSON.parse(r.stdout);
-}
 
 let seed = 99;
 const next = () => { seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0; return seed / 2 ** 32; };

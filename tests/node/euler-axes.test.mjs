@@ -3,18 +3,10 @@
 // three-axis sequence with a zero angle, exact cases in degrees, and errors.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawnSync } from 'node:child_process';
 import { init } from '../../src/js/index.mjs';
+import { scipy } from './helpers.mjs';
 
 const { Rotation, RotationArray } = await init();
-const PYTHON = '/usr/bin/python3';
-
-function scipy(code, input) {
-  const r = spawnSync(PYTHON, ['-c', code], { input: JSON.stringify(input), encoding: 'utf8', maxBuffer: 1 << 26 });
-  if (r.error?.code === 'ENOENT') assert.fail(`${PYTHON} is not installed (./scripts/setup installs python3-scipy)`);
-  assert.equal(r.status, 0, `SciPy failed (./scripts/setup installs python3-scipy):\n${r.stderr}`);
-  return JSON.parse(r.stdout);
-}
 
 const SHORT = [];
 for (const a of 'xyz') {

@@ -4,18 +4,10 @@
 // the angle; and every error.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawnSync } from 'node:child_process';
 import { init } from '../../src/js/index.mjs';
+import { scipy } from './helpers.mjs';
 
 const { Rotation, RotationArray } = await init();
-const PYTHON = '/usr/bin/python3';
-
-function scipy(code, input) {
-  const r = spawnSync(PYTHON, ['-c', code], { input: JSON.stringify(input), encoding: 'utf8', maxBuffer: 1 << 26 });
-  if (r.error?.code === 'ENOENT') assert.fail(`${PYTHON} is not installed (./scripts/setup installs python3-scipy)`);
-  assert.equal(r.status, 0, `SciPy failed (./scripts/setup installs python3-scipy):\n${r.stderr}`);
-  return JSON.parse(r.stdout);
-}
 
 const sameUpToSign = (a, b, tol) => Math.min(Math.hypot(...a.map((x, k) => x - b[k])), Math.hypot(...a.map((x, k) => x + b[k]))) <= tol;
 const quats = (rs) => Array.from({ length: rs.length }, (_, i) => rs.at(i).toQuaternion());

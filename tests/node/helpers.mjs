@@ -1,6 +1,7 @@
 // Independent reference maths for the tests (textbook formulas written
 // directly, not the code under test) and tolerance asserts.
 import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
 
 export const EPS = 2.220446049250313e-16;
 export const SQRT_HALF = Math.SQRT1_2;
@@ -58,3 +59,16 @@ export function random(seed = 1) {
     return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
   };
 }
+
+/**
+ * Runs Python code with SciPy (Debian's /usr/bin/python3, where python3-scipy
+ * lives; the python3 on PATH may be another one), `input` as JSON on stdin;
+ * returns what it prints, parsed as JSON. A missing SciPy fails the test.
+ */
+export function scipy(code, input) {
+  const r = spawnSync(PYTHON, ['-c', code], { input: JSON.stringify(input), encoding: 'utf8', maxBuffer: 1 << 26 });
+  if (r.error?.code === 'ENOENT') assert.fail(`${PYTHON} is not installed (./scripts/setup installs python3-scipy)`);
+  assert.equal(r.status, 0, `SciPy failed (./scripts/setup installs python3-scipy):\n${r.stderr}`);
+  return JSON.parse(r.stdout);
+}
+export const PYTHON = '/usr/bin/python3';
