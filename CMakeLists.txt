@@ -55,7 +55,7 @@ elseif(CMAKE_BUILD_TYPE STREQUAL "Release")
   endif()
 endif()
 
-add_library(rotcalc_core STATIC
+set(ROTCALC_CORE_SOURCES
   src/core/quaternion.cpp
   src/core/matrix.cpp
   src/core/angle_axis.cpp
@@ -73,23 +73,29 @@ add_library(rotcalc_core STATIC
   src/core/keyframes.cpp
   src/core/davenport.cpp
   src/core/groups.cpp)
-target_include_directories(rotcalc_core PUBLIC src)
-target_link_libraries(rotcalc_core PUBLIC ${EIGEN_TARGET})
-# No heap in Eigen's fixed-size paths; make any accidental dynamic use loud.
-target_compile_definitions(rotcalc_core PUBLIC EIGEN_NO_MALLOC_IN_FIXED_SIZE=1)
-if(NOT MSVC)
-  target_compile_options(rotcalc_core PRIVATE -Wall -Wextra -Wpedantic)
-endif()
 # WASM SIMD for the hand-written f64x2 kernels of batch.cpp (apply and
 # quaternion -> matrix, two per step), enabled per function there.
 # ROTCALC_SIMD=OFF builds the scalar kernels alone (same results, bit for
 # bit: scripts/simd-check) for engines without WASM SIMD.
 if(EMSCRIPTEN)
   option(ROTCALC_SIMD "Build batch.cpp's hand-written WASM SIMD kernels" ON)
-  if(ROTCALC_SIMD)
-    target_compile_definitions(rotcalc_core PRIVATE ROTCALC_WASM_SIMD=1)
-  endif()
 endif()
+# The core as a static library; built twice under Emscripten (the package's
+# module, and the page's, compiled for size).
+function(rotcalc_add_core name)
+  add_library(${name} STATIC ${ROTCALC_CORE_SOURCES})
+  target_include_directories(${name} PUBLIC src)
+  target_link_libraries(${name} PUBLIC ${EIGEN_TARGET})
+  # No heap in Eigen's fixed-size paths; make any accidental dynamic use loud.
+  target_compile_definitions(${name} PUBLIC EIGEN_NO_MALLOC_IN_FIXED_SIZE=1)
+  if(NOT MSVC)
+    target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
+  endif()
+  if(EMSCRIPTEN AND ROTCALC_SIMD)
+    target_compile_definitions(${name} PRIVATE ROTCALC_WASM_SIMD=1)
+  endif()
+endfunction()
+rotcalc_add_core(rotcalc_core)
 
 if(EMSCRIPTEN)
   # Both builds of the module: an ES6 factory with embind. Emscripten 3.1.6
@@ -125,9 +131,15 @@ if(EMSCRIPTEN)
   # 6 ms less (12 -> 6 ms from instantiation to the facade's init, medians
   # of 24 loads here). Each call costs more (TOOLCHAIN notes: about 2.4x),
   # which the page's keystrokes do not feel (a few dozen calls each).
+  # The page's core is compiled for size (-Oz): its .wasm is 39.5 -> 36.5 KB
+  # of gzip, the page's budget is 100 KB, and a keystroke makes a few dozen
+  # calls, each far from the hot loops the -O3 build is for.
+  rotcalc_add_core(rotcalc_core_page)
+  target_compile_options(rotcalc_core_page PRIVATE -Oz)
   add_executable(rotcalc_wasm_web src/bindings/bindings.cpp)
-  target_link_libraries(rotcalc_wasm_web PRIVATE rotcalc_core)
-  target_link_options(rotcalc_wasm_web PRIVATE ${ROTCALC_WASM_LINK_OPTIONS} -sDYNAMIC_EXECUTION=0)
+  target_link_libraries(rotcalc_wasm_web PRIVATE rotcalc_core_page)
+  target_compile_options(rotcalc_wasm_web PRIVATE -Oz)
+  target_link_options(rotcalc_wasm_web PRIVATE ${ROTCALC_WASM_LINK_OPTIONS} -sDYNAMIC_EXECUTION=0 -Oz)
   # The page uses neither keyframe interpolation (Slerp, RotationSpline),
   # convert(), Davenport angles nor rotation groups: without their bindings
   # the linker drops their code (6.4 KB of the page's gzip for the keyframes).

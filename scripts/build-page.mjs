@@ -95,7 +95,7 @@ const worker = await esbuild.build({
 const css = await esbuild.transform(readFileSync(join(root, 'web', 'style.css'), 'utf8'), { loader: 'css', minify: true });
 
 const script = js.outputFiles[0].text.trim();
-const style = css.code.trim();
+const style = lookAlikeRules(css.code.trim());
 const wasm = gzipSync(readFileSync(join(root, 'dist', 'web', 'rotcalc_wasm.wasm')), { level: 9 }).toString('base64');
 // Inline, the text must not end its element early or open a comment state.
 for (const [what, text, bad] of [['script', script, /<\/script|<!--|<script/i], ['style', style, /<\/style|<!--/i]]) {
@@ -169,6 +169,28 @@ console.log(`build-page: dist/page/index.html (${kb(Buffer.byteLength(html))}, $
   `script ${kb(Buffer.byteLength(script))}, wasm ${kb(wasm.length)} as base64 of gzip, style ${kb(Buffer.byteLength(style))}); ` +
   `dist/page/file-worker.js (${kb(Buffer.byteLength(workerScript))}, ${kb(gzipSync(workerScript, { level: 9 }).length)} gzip, loaded when the file area opens)`);
 
+// The prerendered page's text fields and lists are look-alike elements until
+// its script starts (web/controls.mjs): every selector that names input or
+// select gets a twin naming rc-input or rc-select, so that they are laid out
+// as the controls will be. Selectors on other input types (radio, range...)
+// get twins that match nothing.
+function lookAlikeRules(style) {
+  const NAMES = /(^|[\s>+~(])(input|select)(?![\w-])/;
+  const twin = (s) => s.replace(new RegExp(NAMES.source, 'g'), '$1rc-$2');
+  // A list is a grid of its options (one cell, the widest), sized to them
+  // as a list is: its display block or inline-block is grid or inline-grid,
+  // and width auto is fit-content.
+  const asList = (body) => body.replace(/display:(inline-)?block/g, 'display:$1grid').replace(/width:auto/g, 'width:fit-content');
+  return style.replace(/([^{}@;]+)\{([^{}]*)\}/g, (rule, selectors, body) => {
+    const twins = selectors.split(',').filter((s) => NAMES.test(s)).map(twin);
+    if (!twins.length) return rule;
+    const lists = twins.filter((s) => s.includes('rc-select'));
+    if (asList(body) === body || !lists.length) return `${selectors},${twins.join(',')}{${body}}`;
+    const fields = twins.filter((s) => !s.includes('rc-select'));
+    return `${[selectors, ...fields].join(',')}{${body}}${lists.join(',')}{${asList(body)}}`;
+  });
+}
+
 // Prerendering: the page is run once here, in headless Chromium, and what its
 // script shows at its first result (the header and <main>, with every field's
 // value written as its default) replaces the empty markup. A first visit then
@@ -206,6 +228,24 @@ async function prerender(page) {
           }
           for (const o of document.querySelectorAll('option')) o.toggleAttribute('selected', o.selected);
           for (const t of document.querySelectorAll('textarea')) t.textContent = t.value;
+          // Text fields and lists as look-alikes (web/controls.mjs puts the
+          // controls back): the attributes kept, renamed where a control's
+          // own attribute would mean something else on another element.
+          const ghost = (f) => {
+            const g = document.createElement(`rc-${f.localName}`);
+            for (const { name, value } of f.attributes) {
+              g.setAttribute(name === 'id' || name === 'class' || name.startsWith('data-') ? name : `data-g-${name}`, value);
+            }
+            if (f.localName === 'input') g.textContent = f.value;
+            else if (f.localName === 'option') g.textContent = f.textContent;
+            else g.append(...[...f.children].map(ghost)); // a list's options and groups
+            return g;
+          };
+          // (not in the operations, whose fields take widths no look-alike
+          // could: a field's own width in a label sized to its content)
+          for (const f of document.querySelectorAll(':is(header, main) :is(input:not([type]), select):not(#ops *)')) {
+            f.replaceWith(ghost(f));
+          }
           window.rotcalcPrerendered = { header: document.querySelector('header').outerHTML, main: document.querySelector('main').outerHTML };
         }
         return mark(name, ...rest);

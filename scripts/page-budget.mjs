@@ -87,7 +87,8 @@ try {
       // prerendered page paints them first; an empty one holds none).
       await page.addInitScript(() => {
         document.addEventListener('DOMContentLoaded', () => {
-          window.rotcalcAtParse = [...document.querySelectorAll('.panel input[data-field]')].map((f) => f.value);
+          // (as look-alikes of the fields, their values as text: web/controls.mjs)
+          window.rotcalcAtParse = [...document.querySelectorAll('.panel :is(input, rc-input)[data-field]')].map((f) => f.value ?? f.textContent);
         });
       });
       await page.goto(url);

@@ -7,6 +7,7 @@ import { angleTexts, display, el, fill, fmt, list, listAngles, listNegated, text
 import { decodeHash, encodeHash, KINDS } from './hash.mjs';
 import { startAnnouncer } from './announce.mjs';
 import { afterFirstFrame, afterFirstPaint } from './paint.mjs';
+import { restoreControls } from './controls.mjs';
 import { roving } from './roving.mjs';
 import { setupFileArea } from './file/panel.mjs';
 
@@ -1039,24 +1040,25 @@ async function copy(value, done) {
 
 // The built page holds what main() showed for the default rotation when
 // scripts/build-page.mjs ran it (prerendered), so its first paint has the
-// numbers before this script has run. What main() builds is removed here and
-// built again with its handlers; anything typed meanwhile is kept and read.
+// numbers before this script has run, its fields and lists as look-alikes
+// (web/controls.mjs). The controls are put back, and what main() builds is
+// removed here and built again with its handlers.
 const prerendered = document.documentElement.hasAttribute('data-prerendered');
 
 function clearPrerendered() {
+  restoreControls();
   for (const id of ['euler-seq', 'digits', 'frame-from', 'frame-to']) $(`#${id}`).replaceChildren();
   for (const badge of $$('[data-stale]')) {
     if (badge.previousSibling?.nodeValue === ' ') badge.previousSibling.remove();
     badge.remove();
   }
   for (const button of $$('[data-copy-panel]')) button.remove();
-  return $$('input[data-field], #paste-text').filter((f) => f.value !== f.defaultValue).map((f) => [f, f.value]);
 }
 
 async function main() {
+  if (prerendered) clearPrerendered();
   ({ Rotation, frames } = await init());
   performance.mark('rotcalc:module-ready');
-  const typed = prerendered ? clearPrerendered() : [];
   has = featureFlags();
   panels.mrp.hidden = !has.mrp;
   panels.rodrigues.hidden = !has.rodrigues;
@@ -1080,10 +1082,6 @@ async function main() {
   document.documentElement.classList.remove('from-link');
   wire();
   lastHash = location.hash;
-  for (const [field, value] of typed) {
-    field.value = value;
-    field.dispatchEvent(new Event('input', { bubbles: true }));
-  }
 
   // The rest is not needed to show the numbers. In the built page all of the
   // above runs in the task that parsed the page, before its first layout:

@@ -210,7 +210,9 @@ test('nothing above the fold moves, and the page keeps its height, from the firs
     await context.addInitScript(() => {
       const snap = () => ({
         height: document.documentElement.scrollHeight,
-        quaternion: [...document.querySelectorAll('#panel-quaternion input[data-field]')].map((i) => i.value),
+        // Before the script starts, the prerendered fields are look-alikes
+        // holding their values as text (web/controls.mjs).
+        quaternion: [...document.querySelectorAll('#panel-quaternion :is(input, rc-input)[data-field]')].map((i) => i.value ?? i.textContent),
         boxes: [...document.querySelectorAll('#panels > *, header, #paste')].map((e) => {
           const r = e.getBoundingClientRect();
           return { id: e.id || e.tagName, top: r.top, left: r.left, width: r.width, height: r.height };

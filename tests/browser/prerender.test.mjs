@@ -1,7 +1,8 @@
 // The built page is prerendered (scripts/build-page.mjs): its first paint
 // shows the default rotation before the script runs. What it shows must be
-// exactly what the running page shows, what was typed before the script ran
-// must be kept, and a link's own rotation must never be shown as the default.
+// exactly what the running page shows, its look-alike fields must become the
+// controls they stand for, and a link's own rotation must never be shown as
+// the default.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { openBrowser, watch } from './browser.mjs';
@@ -10,13 +11,33 @@ let env;
 before(async () => { env = await openBrowser(); });
 after(async () => { await env.close(); });
 
-/** The calculator's fields (what the first result fills), and the text of its panels. */
-const snapshot = () => ({
-  fields: [...document.querySelectorAll('.panel input, .panel select, #paste textarea, #frame-from, #frame-to')].map((f) =>
-    `${f.closest('[id]')?.id} ${f.dataset.field ?? f.id ?? f.name} ${f.type === 'radio' || f.type === 'checkbox' ? f.checked : f.value}`),
-  panels: [...document.querySelectorAll('.panel')].map((p) => `${p.id}${p.hidden ? ' hidden' : ''}: ${p.textContent.replace(/\s+/g, ' ').trim()}`),
-  settings: [...document.querySelectorAll('header input, header select')].map((f) => `${f.id || f.name} ${f.type === 'radio' ? f.checked : f.value}`),
-});
+/**
+ * The calculator's fields (what the first result fills), and the text of its
+ * panels. Before the script starts, text fields and lists are look-alikes
+ * (web/controls.mjs): <rc-input> holds its value as text, <rc-select> its
+ * options with the chosen one marked data-g-selected.
+ */
+const snapshot = () => {
+  const valueOf = (f) => {
+    if (f.localName === 'rc-input') return f.textContent;
+    if (f.localName === 'rc-select') {
+      const o = f.querySelector('rc-option[data-g-selected]') ?? f.querySelector('rc-option');
+      return o.getAttribute('data-g-value') ?? o.textContent;
+    }
+    return f.type === 'radio' || f.type === 'checkbox' ? f.checked : f.value;
+  };
+  const CONTROLS = ':is(input, select, rc-input, rc-select)';
+  return {
+    fields: [...document.querySelectorAll(`.panel ${CONTROLS}, #paste textarea, :is(#frame-from, #frame-to)`)].map((f) =>
+      `${f.closest('[id]')?.id} ${f.dataset.field ?? f.id ?? f.name} ${valueOf(f)}`),
+    panels: [...document.querySelectorAll('.panel')].map((p) => {
+      const text = p.cloneNode(true);
+      for (const g of text.querySelectorAll('rc-input')) g.remove(); // a field's value is not its text
+      return `${p.id}${p.hidden ? ' hidden' : ''}: ${text.textContent.replace(/\s+/g, ' ').trim()}`;
+    }),
+    settings: [...document.querySelectorAll(`header ${CONTROLS}`)].map((f) => `${f.id || f.name || f.getAttribute('data-g-name')} ${valueOf(f)}`),
+  };
+};
 
 test('the prerendered page, read with JavaScript off, is what the running page shows', async () => {
   const off = await env.browser.newContext({ javaScriptEnabled: false, viewport: { width: 1366, height: 900 } });
@@ -47,25 +68,51 @@ test('the prerendered page, read with JavaScript off, is what the running page s
   }
 });
 
-test('a rotation typed before the script has started is kept and computed', async () => {
-  const context = await env.browser.newContext();
+test('the first frame holds look-alikes of the fields; once started, each is its control again, and works', async () => {
+  const off = await env.browser.newContext({ javaScriptEnabled: false });
+  const on = await env.browser.newContext();
   try {
-    const page = await context.newPage();
-    // Typed as soon as the document is parsed, before the first frame (the
-    // script starts after it): yaw 90°, pitch 0, roll 0.
-    await page.addInitScript(() => {
-      document.addEventListener('DOMContentLoaded', () => {
-        for (const [i, v] of ['90', '0', '0'].entries()) document.querySelector(`#panel-euler input[data-field="e${i}"]`).value = v;
-      });
-    });
+    const still = await off.newPage();
+    await still.goto(`${env.url}web/`);
+    // Each field and list by its tag and attributes (as the control has them).
+    const signature = (f, tag) => `${tag} ${[...f.attributes].map((a) => [a.name.replace(/^data-g-/, ''), a.value])
+      .filter(([name]) => name !== 'value' && name !== 'selected').map(([n, v]) => `${n}=${v}`).sort().join(' ')}`;
+    const parsed = await still.evaluate((sig) => {
+      const signature = eval(sig); // the test's own helper, in the page: its script is off
+      return {
+        // (the operations' own fields stay controls: see scripts/build-page.mjs)
+        controls: document.querySelectorAll(':is(header, main) :is(input:not([type]), select):not(#ops *)').length,
+        ghosts: [...document.querySelectorAll('rc-input, rc-select')].map((g) => signature(g, g.localName.slice(3))),
+      };
+    }, signature.toString());
+    assert.equal(parsed.controls, 0, 'no text field or list is a form control before the script starts');
+    assert.ok(parsed.ghosts.filter((g) => g.startsWith('input')).length >= 30, parsed.ghosts.join('\n'));
+    assert.ok(parsed.ghosts.filter((g) => g.startsWith('select')).length >= 10, parsed.ghosts.join('\n'));
+    const page = await on.newPage();
     await page.goto(`${env.url}web/`);
     await page.waitForSelector('body[data-ready="true"]');
+    const ready = await page.evaluate((sig) => {
+      const signature = eval(sig);
+      return {
+        ghosts: document.querySelectorAll('rc-input, rc-select, rc-option').length,
+        controls: [...document.querySelectorAll('input:not([type]), select')].map((f) => signature(f, f.localName)),
+      };
+    }, signature.toString());
+    assert.equal(ready.ghosts, 0);
+    // (the operations may add attributes of their own once they start)
+    const words = (sig) => sig.split(' ');
+    for (const g of parsed.ghosts) {
+      assert.ok(ready.controls.some((c) => words(g).every((w) => words(c).includes(w))), `${g}: a control again, with its attributes`);
+    }
+    // The fields answer: yaw 90°, pitch 0, roll 0 is cos 45°, 0, 0, sin 45°.
+    for (const [i, v] of ['90', '0', '0'].entries()) await page.fill(`#panel-euler input[data-field="e${i}"]`, v);
+    await page.waitForFunction(() => document.querySelector('#panel-quaternion input[data-field="q3"]').value === '0.707107');
     const q = await page.$$eval('#panel-quaternion input[data-field]', (fs) => fs.map((f) => f.value));
-    assert.deepEqual(q, ['0.707107', '0', '0', '0.707107']); // cos 45°, 0, 0, sin 45°
-    const euler = await page.$$eval('#panel-euler input[data-field]', (fs) => fs.map((f) => f.value));
-    assert.deepEqual(euler, ['90', '0', '0']);
+    assert.deepEqual(q, ['0.707107', '0', '0', '0.707107']);
+    assert.equal(await page.$eval('#euler-seq', (s) => s.localName), 'select');
   } finally {
-    await context.close();
+    await off.close();
+    await on.close();
   }
 });
 
