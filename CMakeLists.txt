@@ -148,6 +148,19 @@ if(EMSCRIPTEN)
     OUTPUT_NAME rotcalc_wasm
     SUFFIX ".mjs"
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/dist/web)
+
+  # The page's keyframes and Davenport angles (web/extras/worker.mjs): every
+  # binding, the page's size-compiled core, no `new Function` (the page's
+  # policy has no 'unsafe-eval'), in one file: the worker's own policy allows
+  # no request, and the glue reads the embedded bytes when fetch() is refused.
+  add_executable(rotcalc_wasm_extras src/bindings/bindings.cpp)
+  target_link_libraries(rotcalc_wasm_extras PRIVATE rotcalc_core_page)
+  target_compile_options(rotcalc_wasm_extras PRIVATE -Oz)
+  target_link_options(rotcalc_wasm_extras PRIVATE ${ROTCALC_WASM_LINK_OPTIONS} -sDYNAMIC_EXECUTION=0 -sSINGLE_FILE=1 -Oz)
+  set_target_properties(rotcalc_wasm_extras PROPERTIES
+    OUTPUT_NAME rotcalc_wasm
+    SUFFIX ".mjs"
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/dist/web-extras)
 else()
   option(ROTCALC_SANITIZE "Build the native tests with ASan and UBSan" ON)
   option(ROTCALC_TESTS "Build the native tests" ON)

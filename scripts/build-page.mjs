@@ -29,7 +29,7 @@ const out = join(root, 'dist', 'page');
 const STYLE_TAG = '<link rel="stylesheet" href="style.css">';
 const SCRIPT_TAG = '<script type="module" src="app.mjs"></script>';
 
-for (const f of ['dist/web/rotcalc_wasm.mjs', 'dist/web/rotcalc_wasm.wasm']) {
+for (const f of ['dist/web/rotcalc_wasm.mjs', 'dist/web/rotcalc_wasm.wasm', 'dist/web-extras/rotcalc_wasm.mjs']) {
   try {
     readFileSync(join(root, f));
   } catch {
@@ -92,6 +92,31 @@ const worker = await esbuild.build({
   plugins: [workerCore],
   logLevel: 'warning',
 });
+// Keyframes and Davenport angles, which the page's WASM leaves out, in a
+// Web Worker of their own (web/extras/worker.mjs): the facade with every
+// binding (dist/web-extras/rotcalc_wasm.mjs, built like the page's, in one
+// file), dist/page/extras-worker.js, loaded when one of their areas is first
+// opened.
+const extrasCore = {
+  name: 'rotcalc-extras-core',
+  setup(build) {
+    build.onResolve({ filter: /\/dist\/rotcalc_wasm\.mjs$/ }, () => ({ path: join(root, 'dist', 'web-extras', 'rotcalc_wasm.mjs') }));
+  },
+};
+const extrasWorker = await esbuild.build({
+  absWorkingDir: root,
+  entryPoints: ['web/extras/worker.mjs'],
+  bundle: true,
+  write: false,
+  format: 'iife',
+  define: { 'import.meta.url': 'location.href' },
+  platform: 'browser',
+  target: 'es2022',
+  minify: true,
+  legalComments: 'none',
+  plugins: [extrasCore],
+  logLevel: 'warning',
+});
 const css = await esbuild.transform(readFileSync(join(root, 'web', 'style.css'), 'utf8'), { loader: 'css', minify: true });
 
 const script = js.outputFiles[0].text.trim();
@@ -142,7 +167,7 @@ const csp = [
   "default-src 'none'",
   `script-src ${sha256(script)} 'wasm-unsafe-eval'`,
   `style-src ${sha256(style)}`,
-  // The file converter's worker, a file next to the page (dist/page/file-worker.js).
+  // The workers, files next to the page (dist/page/file-worker.js, extras-worker.js).
   "worker-src 'self'",
   'img-src data:',
   "base-uri 'none'",
@@ -164,10 +189,13 @@ mkdirSync(out, { recursive: true });
 writeFileSync(join(out, 'index.html'), html);
 const workerScript = worker.outputFiles[0].text;
 writeFileSync(join(out, 'file-worker.js'), workerScript);
+const extrasScript = extrasWorker.outputFiles[0].text;
+writeFileSync(join(out, 'extras-worker.js'), extrasScript);
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
 console.log(`build-page: dist/page/index.html (${kb(Buffer.byteLength(html))}, ${kb(gzipSync(html, { level: 9 }).length)} gzip; ` +
   `script ${kb(Buffer.byteLength(script))}, wasm ${kb(wasm.length)} as base64 of gzip, style ${kb(Buffer.byteLength(style))}); ` +
-  `dist/page/file-worker.js (${kb(Buffer.byteLength(workerScript))}, ${kb(gzipSync(workerScript, { level: 9 }).length)} gzip, loaded when the file area opens)`);
+  `dist/page/file-worker.js (${kb(Buffer.byteLength(workerScript))}, ${kb(gzipSync(workerScript, { level: 9 }).length)} gzip, loaded when the file area opens); ` +
+  `dist/page/extras-worker.js (${kb(Buffer.byteLength(extrasScript))}, ${kb(gzipSync(extrasScript, { level: 9 }).length)} gzip, loaded when the keyframes or Davenport area opens)`);
 
 // The prerendered page's text fields and lists are look-alike elements until
 // its script starts (web/controls.mjs): every selector that names input or

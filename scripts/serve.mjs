@@ -1,7 +1,7 @@
 // A small static server for the calculator: `/` redirects to /web/, and
 // /web/ is the page as built (dist/page/, see scripts/build-page.mjs: one
-// HTML file with its style, script and WASM inside, and the file converter's
-// worker, file-worker.js). Nothing else is served.
+// HTML file with its style, script and WASM inside, and its two workers,
+// file-worker.js and extras-worker.js). Nothing else is served.
 // Used by ./scripts/serve, the browser tests and scripts/page-budget.
 import http from 'node:http';
 import { existsSync } from 'node:fs';
@@ -36,9 +36,10 @@ export function pagePolicy(html) {
 }
 
 /**
- * The file converter's worker (dist/page/file-worker.js) runs under its own
- * policy, the one its response carries: nothing to fetch, connect or
- * import; WebAssembly allowed (it instantiates the page's compiled module).
+ * The page's workers (dist/page/file-worker.js, extras-worker.js) run under
+ * their own policy, the one their response carries: nothing to fetch,
+ * connect or import; WebAssembly allowed (the file converter instantiates
+ * the page's compiled module, the extras the package's own).
  */
 export const WORKER_POLICY = "default-src 'none'; script-src 'wasm-unsafe-eval'";
 

@@ -10,6 +10,7 @@ import { afterFirstFrame, afterFirstPaint } from './paint.mjs';
 import { restoreControls } from './controls.mjs';
 import { roving } from './roving.mjs';
 import { setupFileArea } from './file/panel.mjs';
+import { setupExtras } from './extras/panel.mjs';
 
 const SEQUENCES = ['zyx', 'xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'xyx', 'xzx', 'yxy', 'yzy', 'zxz', 'zyz'];
 const ANGLED = new Set(['angleAxis', 'rotationVector', 'euler']);
@@ -54,6 +55,7 @@ let frames; // coordinate conventions
 let has;
 let view;
 let ops;
+let extras; // keyframes and Davenport angles
 // Loaded right after the first result (not needed to show the numbers):
 // the 3D view, the explain view and the operations.
 let renderExplanation = null;
@@ -305,6 +307,7 @@ function render({ keepSource = true } = {}) {
   renderCode(r);
   renderFrames(r);
   renderExplain();
+  extras?.update();
   changed();
 }
 
@@ -1107,6 +1110,7 @@ async function main() {
       }))],
   });
   ops.reset();
+  extras = setupExtras({ Rotation, readRotation, describe, load, rotation: () => state.rotation, degrees, unit });
   $('#file-card').open = state.file === '1';
   setupFileArea({
     frames,
