@@ -81,6 +81,22 @@ for (const [size, viewport] of Object.entries(SIZES)) {
   }
 }
 
+for (const theme of ['light', 'dark']) {
+  test(`axe: no violation in the Keyframes and Davenport areas, ${theme} theme: opened, computed, and with errors`, async () => {
+    const { context, page } = await open(SIZES.phone, { theme, hash: `#theme=${theme}` });
+    await page.locator('#keyframes-card > summary').click();
+    await page.locator('#davenport-card > summary').click();
+    await page.waitForFunction(() => document.querySelector('#kf-at').textContent !== '' && document.querySelector('#dv-angles').textContent !== '');
+    assert.deepEqual(await violations(page), [], 'opened');
+    await page.locator('#kf-text').fill('0: 0°, 0, 0, 1');
+    await page.locator('#dv-a2').fill('0, 0, 1');
+    await page.waitForFunction(() => document.querySelector('#kf-error').textContent !== '' && document.querySelector('#dv-error').textContent !== '');
+    await page.waitForTimeout(600); // the announcements too
+    assert.deepEqual(await violations(page), [], 'errors showing');
+    await context.close();
+  });
+}
+
 test('every button has its own accessible name', async () => {
   const { context, page } = await open(SIZES.desktop);
   await page.locator('#paste-text').fill('0 0 0 1');
