@@ -4,7 +4,7 @@
 import { init } from '../src/js/index.mjs';
 import { parseExpression, parseNumber, parseNumbers, parseRotationText, significantDigits } from '../src/js/parse.mjs';
 import { angleTexts, display, el, fill, fmt, list, listAngles, listNegated, texts } from './format.mjs';
-import { decodeHash, encodeHash, KINDS } from './hash.mjs';
+import { decodeHash, encodeHash, EXTRAS_KEYS, KINDS } from './hash.mjs';
 import { startAnnouncer } from './announce.mjs';
 import { afterFirstFrame, afterFirstPaint } from './paint.mjs';
 import { restoreControls } from './controls.mjs';
@@ -56,6 +56,7 @@ let has;
 let view;
 let ops;
 let extras; // keyframes and Davenport angles
+let linkedExtras = {}; // their state from the link, until they start
 // Loaded right after the first result (not needed to show the numbers):
 // the 3D view, the explain view and the operations.
 let renderExplanation = null;
@@ -831,7 +832,7 @@ let hashTimer = 0;
 let lastHash = '';
 
 function currentHash() {
-  return encodeHash({ ...state, src: state.source, in: state.input });
+  return encodeHash({ ...state, ...extras?.state(), src: state.source, in: state.input });
 }
 
 function scheduleHash() {
@@ -854,6 +855,8 @@ function applyHash(hash) {
     if (key in settings) state[key] = settings[key];
   }
   if (state.digits !== 'full') previousDigits = state.digits;
+  linkedExtras = Object.fromEntries(Object.values(EXTRAS_KEYS).flat().filter((k) => k in settings).map((k) => [k, settings[k]]));
+  extras?.apply(linkedExtras);
   if (settings.src && settings.in && !panels[settings.src].hidden) {
     try {
       state.rotation = fromValues(settings.src, settings.in);
@@ -1110,7 +1113,8 @@ async function main() {
       }))],
   });
   ops.reset();
-  extras = setupExtras({ Rotation, readRotation, describe, load, rotation: () => state.rotation, degrees, unit });
+  extras = setupExtras({ Rotation, readRotation, describe, load, rotation: () => state.rotation, degrees, unit, changed: scheduleHash });
+  extras.apply(linkedExtras);
   $('#file-card').open = state.file === '1';
   setupFileArea({
     frames,

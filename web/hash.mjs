@@ -28,8 +28,15 @@ const ENUMS = {
   file: ['0', '1'], // the "Convert a file" area open
   ff: ['ros', 'ned', 'enu', 'opencv', 'opengl', 'unity', 'unreal', 'blender'],
   ft: ['ros', 'ned', 'enu', 'opencv', 'opengl', 'unity', 'unreal', 'blender'],
+  kf: ['0', '1'], // the Keyframes area open
+  kfm: ['slerp', 'spline'],
+  dv: ['0', '1'], // the Davenport area open
+  dvo: ['intrinsic', 'extrinsic'],
 };
-const TEXTS = ['a', 'b', 'v', 'from', 'to'];
+// Free texts: the operands, and the keyframes (kfx), Davenport axes and angles.
+const TEXTS = ['a', 'b', 'v', 'from', 'to', 'kfx', 'dva1', 'dva2', 'dva3', 'dvin'];
+/** The keys of the Keyframes and Davenport areas (written only while the area is open). */
+export const EXTRAS_KEYS = { kf: ['kf', 'kfx', 'kfm', 'kft'], dv: ['dv', 'dva1', 'dva2', 'dva3', 'dvo', 'dvin'] };
 const MAX_TEXT = 400;
 const MAX_HASH = 4000;
 
@@ -80,6 +87,11 @@ export function decodeHash(hash) {
       const t = /^[0-9.]+$/.test(value) ? Number(value) : NaN;
       if (t >= 0 && t <= 1) settings.t = t;
       else problems.push(`t = ${shown(value)} is not a number from 0 to 1`);
+    } else if (key === 'kft') {
+      // A keyframe time: any finite decimal number (the keyframes set its range).
+      const t = /^-?[0-9]*\.?[0-9]+(e[+-]?[0-9]+)?$/i.test(value) ? Number(value) : NaN;
+      if (Number.isFinite(t)) settings.kft = t;
+      else problems.push(`kft = ${shown(value)} is not a time`);
     } else if (key === 'cam') {
       try {
         const { values } = parseNumbers(value);
@@ -113,5 +125,8 @@ export function encodeHash(s) {
   for (const key of ['a', 'ak', 'b', 'bk', 'v', 'from', 'to']) if (s[key] !== undefined && s[key] !== '') p.set(key, s[key]);
   p.set('t', String(s.t));
   if (s.cam) p.set('cam', s.cam.map(String).join(','));
+  for (const [area, keys] of Object.entries(EXTRAS_KEYS)) {
+    if (s[area] === '1') for (const key of keys) if (s[key] !== undefined) p.set(key, String(s[key]));
+  }
   return `#${p.toString()}`;
 }

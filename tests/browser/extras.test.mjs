@@ -84,9 +84,11 @@ test('keyframes: three of them; the calculator\'s rotation added as the next one
 test('keyframes: bad input is named, and the area keeps working after it', async () => {
   const { context, page } = await open('keyframes-card');
   try {
+    // Each error differs from the one before it: wait for the new one.
     const error = async (lines) => {
+      const before = await text(page, '#kf-error');
       await keyframes(page, lines);
-      await page.waitForFunction(() => document.querySelector('#kf-error').textContent !== '');
+      await page.waitForFunction((b) => !['', b].includes(document.querySelector('#kf-error').textContent), before);
       return text(page, '#kf-error');
     };
     assert.equal(await error('0: 0°, 0, 0, 1'), 'at least two keyframes are needed, got 1');
@@ -144,6 +146,37 @@ test('Davenport angles: the coordinate axes give the Euler angles; tilted axes; 
     await page.click('#dv-load');
     await page.waitForFunction(() => document.querySelector('#panel-quaternion input[data-field="q3"]').value === '0.707107');
     assert.deepEqual(await quaternionFields(page), ['0.707107', '0', '0', '0.707107']);
+  } finally {
+    await context.close();
+  }
+});
+
+test('a link reopens both areas with their keyframes, method, time, axes and order', async () => {
+  const context = await env.browser.newContext({ viewport: { width: 1366, height: 900 } });
+  try {
+    const page = watch(await context.newPage(), problems);
+    await page.goto(`${env.url}web/`);
+    await page.waitForSelector('body[data-ready="true"]');
+    await page.click('#keyframes-card > summary');
+    await keyframes(page, '0: 0°, 0, 0, 1\n2: 90°, 0, 0, 1');
+    await page.check('input[name="kf-method"][value="spline"]');
+    await at(page, 1);
+    await page.click('#davenport-card > summary');
+    await page.fill('#dv-a1', '1, 0, 0');
+    await page.fill('#dv-a3', '0, 0, 1');
+    await page.selectOption('#dv-order', 'extrinsic');
+    await page.waitForFunction(() => /kft=1&/.test(location.hash) && /dvo=extrinsic/.test(location.hash));
+    const link = await page.evaluate(() => location.href);
+    const again = watch(await context.newPage(), problems);
+    await again.goto(link);
+    await again.waitForSelector('body[data-ready="true"]');
+    assert.equal(await again.$eval('#keyframes-card', (d) => d.open), true);
+    assert.equal(await again.$eval('input[name="kf-method"][value="spline"]', (r) => r.checked), true);
+    await again.waitForFunction(() => document.querySelector('#kf-at').textContent.startsWith('At t = 1:'));
+    assert.match(await text(again, '#kf-at'), /q = \[0\.92388, 0, 0, 0\.382683\]/);
+    // The default rotation, intrinsic ZYX (30, 20, 10)°, is extrinsic xyz (10, 20, 30)°.
+    await again.waitForFunction(() => document.querySelector('#dv-angles').textContent !== '');
+    assert.equal(await text(again, '#dv-angles'), '(10, 20, 30)°');
   } finally {
     await context.close();
   }

@@ -132,3 +132,30 @@ test('the Convert a file area: file=1 opens it and is written only while it is o
   assert.equal(decodeHash(open).settings.file, '1');
   assert.deepEqual(decodeHash('#file=yes').problems, ['"file" = "yes" is not one of 0, 1']);
 });
+
+test('the Keyframes and Davenport areas: their keys are written only while each is open, and read back exactly', () => {
+  const base = { src: 'euler', in: [30, 20, 10], units: 'deg', order: 'wxyz', digits: '6', seq: 'ZYX', theme: 'auto', tol: 'typed', view: 'main', explain: '0', t: 0.5 };
+  const areas = {
+    kf: '1', kfx: '0: 0°, 0, 0, 1\n2: 90°, 0, 0, 1', kfm: 'spline', kft: -1.25e-3,
+    dv: '1', dva1: '1, 1, 0', dva2: '0, 0, 1', dva3: '1, -1, 0', dvo: 'extrinsic', dvin: 'pi/2 rad, 0, 0',
+  };
+  const closed = encodeHash({ ...base, ...areas, kf: '0', dv: '0' });
+  for (const key of Object.keys(areas)) assert.doesNotMatch(closed, new RegExp(`[#&]${key}=`), key);
+  const { settings, problems } = decodeHash(encodeHash({ ...base, ...areas }));
+  assert.deepEqual(problems, []);
+  for (const [key, value] of Object.entries(areas)) assert.deepEqual(settings[key], value, key);
+  // Only the Davenport area open: none of the keyframes' keys.
+  const dvOnly = decodeHash(encodeHash({ ...base, ...areas, kf: '0' })).settings;
+  assert.equal(dvOnly.dvo, 'extrinsic');
+  assert.equal('kfx' in dvOnly, false);
+  // Refused as text: a method or order not in the list, a time that is no number.
+  assert.deepEqual(decodeHash('#kfm=cubic&dvo=sideways&kft=1/2&kf=2').problems, [
+    '"kfm" = "cubic" is not one of slerp, spline',
+    '"dvo" = "sideways" is not one of intrinsic, extrinsic',
+    'kft = "1/2" is not a time',
+    '"kf" = "2" is not one of 0, 1',
+  ]);
+  assert.equal(decodeHash('#kft=3').settings.kft, 3);
+  assert.equal(decodeHash('#kft=Infinity').problems.length, 1);
+  assert.equal(decodeHash(`#kfx=${'x'.repeat(401)}`).problems.length, 1); // free text: at most 400 characters
+});

@@ -34,7 +34,7 @@ export function readKeyframes(text, readRotation) {
 /**
  * @param {object} page Rotation, readRotation(text, kind) -> { rotation },
  *   describe(rotation), load(rotation), rotation() (the calculator's),
- *   degrees() -> boolean, unit() -> '°' | ' rad'
+ *   degrees() -> boolean, unit() -> '°' | ' rad', changed() (for the link)
  */
 export function setupExtras(page) {
   const { Rotation } = page;
@@ -82,6 +82,7 @@ export function setupExtras(page) {
       return true;
     } catch (e) {
       kf.keys = null;
+      ++kf.serial; // an answer still on its way is for keyframes no longer typed
       kfError.textContent = e.message;
       $('#kf-at').textContent = '';
       $('#kf-rate').textContent = '';
@@ -179,8 +180,29 @@ export function setupExtras(page) {
   const dvCard = $('#davenport-card');
   kfCard.addEventListener('toggle', () => { if (kfCard.open && readKeys()) interpolate(); });
   dvCard.addEventListener('toggle', () => { if (dvCard.open) davenportOfRotation(); });
+  for (const card of [kfCard, dvCard]) {
+    card.addEventListener('toggle', page.changed);
+    card.addEventListener('input', page.changed);
+    card.addEventListener('change', page.changed);
+  }
+
+  // The link: each area's keys (web/hash.mjs, EXTRAS_KEYS), written while it is open.
+  const TEXT_FIELDS = { kfx: '#kf-text', dva1: '#dv-a1', dva2: '#dv-a2', dva3: '#dv-a3', dvin: '#dv-in', dvo: '#dv-order' };
 
   return {
+    state() {
+      const s = { kf: kfCard.open ? '1' : '0', dv: dvCard.open ? '1' : '0', kfm: method(), kft: Number(slider.value) };
+      for (const [key, sel] of Object.entries(TEXT_FIELDS)) s[key] = $(sel).value;
+      return s;
+    },
+    /** A link's keys (only those it has). */
+    apply(s) {
+      for (const [key, sel] of Object.entries(TEXT_FIELDS)) if (key in s) $(sel).value = s[key];
+      if ('kfm' in s) document.querySelector(`input[name="kf-method"][value="${s.kfm === 'spline' ? 'spline' : 'slerp'}"]`).checked = true;
+      if ('kft' in s && readKeys()) slider.value = String(s.kft);
+      if ('kf' in s) kfCard.open = s.kf === '1';
+      if ('dv' in s) dvCard.open = s.dv === '1';
+    },
     /** The calculator's rotation or the page's units changed. */
     update() {
       if (dvCard.open) davenportOfRotation();
