@@ -38,88 +38,58 @@ for (const f of ['dist/web/rotcalc_wasm.mjs', 'dist/web/rotcalc_wasm.wasm', 'dis
   }
 }
 
-// The facade (src/js/index.mjs) imports '../../dist/rotcalc_wasm.mjs': give
-// the page web/wasm.mjs instead, its keyframes (absent from the page's
-// WASM build) web/no-keyframes.mjs, and its Davenport angles and rotation
-// groups (absent too) web/no-davenport-groups.mjs. Nothing else is redirected.
-const pageCore = {
-  name: 'rotcalc-page-core',
-  setup(build) {
-    build.onResolve({ filter: /\/dist\/rotcalc_wasm\.mjs$/ }, () => ({ path: join(root, 'web', 'wasm.mjs') }));
-    // No keyframe interpolation in the page (its WASM build leaves it out too).
-    build.onResolve({ filter: /^\.\/keyframes\.mjs$/ }, () => ({ path: join(root, 'web', 'no-keyframes.mjs') }));
-    build.onResolve({ filter: /^\.\/(davenport|groups)\.mjs$/ }, () => ({ path: join(root, 'web', 'no-davenport-groups.mjs') }));
-  },
-};
+// Each script bundled and minified by esbuild as a classic script (iife):
+// the page's runs where the parser meets it (see below), the workers' as
+// plain worker scripts. `redirects` are the facade's imports resolved to
+// other files, [filter, path] pairs.
+async function bundle(entry, redirects) {
+  const result = await esbuild.build({
+    absWorkingDir: root,
+    entryPoints: [entry],
+    bundle: true,
+    write: false,
+    format: 'iife',
+    define: { 'import.meta.url': 'location.href' },
+    platform: 'browser',
+    target: 'es2022',
+    minify: true,
+    legalComments: 'none',
+    plugins: [{
+      name: 'rotcalc-core',
+      setup(build) {
+        for (const [filter, path] of redirects) build.onResolve({ filter }, () => ({ path }));
+      },
+    }],
+    logLevel: 'warning',
+  });
+  return result.outputFiles[0].text;
+}
+const CORE = /\/dist\/rotcalc_wasm\.mjs$/; // the facade's import of its module
 
-const js = await esbuild.build({
-  absWorkingDir: root,
-  entryPoints: ['web/app.mjs'],
-  bundle: true,
-  write: false,
-  format: 'iife',
-  // A classic script: run by the parser where it stands (see below).
-  define: { 'import.meta.url': 'location.href' },
-  platform: 'browser',
-  target: 'es2022',
-  minify: true,
-  legalComments: 'none',
-  plugins: [pageCore],
-  logLevel: 'warning',
-});
+// The page: the facade's module is web/wasm.mjs (the streaming build, its
+// bytes in the page), and its keyframes, Davenport angles and rotation groups
+// (absent from the page's WASM build) web/no-keyframes.mjs and
+// web/no-davenport-groups.mjs. Nothing else is redirected.
+const pageScript = await bundle('web/app.mjs', [
+  [CORE, join(root, 'web', 'wasm.mjs')],
+  [/^\.\/keyframes\.mjs$/, join(root, 'web', 'no-keyframes.mjs')],
+  [/^\.\/(davenport|groups)\.mjs$/, join(root, 'web', 'no-davenport-groups.mjs')],
+]);
 // The file converter's Web Worker (web/file/worker.mjs): a file of its own,
 // dist/page/file-worker.js, loaded only when the page's "Convert a file" area
 // is opened, so the page's first paint and size do not carry it. It runs the
 // page's compiled WebAssembly.Module, handed over by message: its facade's
 // import of dist/rotcalc_wasm.mjs resolves to web/file/worker-wasm.mjs.
-const workerCore = {
-  name: 'rotcalc-worker-core',
-  setup(build) {
-    build.onResolve({ filter: /\/dist\/rotcalc_wasm\.mjs$/ }, () => ({ path: join(root, 'web', 'file', 'worker-wasm.mjs') }));
-  },
-};
-const worker = await esbuild.build({
-  absWorkingDir: root,
-  entryPoints: ['web/file/worker.mjs'],
-  bundle: true,
-  write: false,
-  format: 'iife',
-  define: { 'import.meta.url': 'location.href' },
-  platform: 'browser',
-  target: 'es2022',
-  minify: true,
-  legalComments: 'none',
-  plugins: [workerCore],
-  logLevel: 'warning',
-});
+const workerScript = await bundle('web/file/worker.mjs', [[CORE, join(root, 'web', 'file', 'worker-wasm.mjs')]]);
 // Keyframes and Davenport angles, which the page's WASM leaves out, in a
 // Web Worker of their own (web/extras/worker.mjs): the facade with every
 // binding (dist/web-extras/rotcalc_wasm.mjs, built like the page's, in one
 // file), dist/page/extras-worker.js, loaded when one of their areas is first
 // opened.
-const extrasCore = {
-  name: 'rotcalc-extras-core',
-  setup(build) {
-    build.onResolve({ filter: /\/dist\/rotcalc_wasm\.mjs$/ }, () => ({ path: join(root, 'dist', 'web-extras', 'rotcalc_wasm.mjs') }));
-  },
-};
-const extrasWorker = await esbuild.build({
-  absWorkingDir: root,
-  entryPoints: ['web/extras/worker.mjs'],
-  bundle: true,
-  write: false,
-  format: 'iife',
-  define: { 'import.meta.url': 'location.href' },
-  platform: 'browser',
-  target: 'es2022',
-  minify: true,
-  legalComments: 'none',
-  plugins: [extrasCore],
-  logLevel: 'warning',
-});
+const extrasScript = await bundle('web/extras/worker.mjs', [[CORE, join(root, 'dist', 'web-extras', 'rotcalc_wasm.mjs')]]);
 const css = await esbuild.transform(readFileSync(join(root, 'web', 'style.css'), 'utf8'), { loader: 'css', minify: true });
 
-const script = js.outputFiles[0].text.trim();
+const script = pageScript.trim();
 const style = lookAlikeRules(css.code.trim());
 const wasm = gzipSync(readFileSync(join(root, 'dist', 'web', 'rotcalc_wasm.wasm')), { level: 9 }).toString('base64');
 // Inline, the text must not end its element early or open a comment state.
@@ -187,9 +157,7 @@ html = await prerender(html);
 html = html.replace(/<!--[\s\S]*?-->\n?/g, '');
 mkdirSync(out, { recursive: true });
 writeFileSync(join(out, 'index.html'), html);
-const workerScript = worker.outputFiles[0].text;
 writeFileSync(join(out, 'file-worker.js'), workerScript);
-const extrasScript = extrasWorker.outputFiles[0].text;
 writeFileSync(join(out, 'extras-worker.js'), extrasScript);
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
 console.log(`build-page: dist/page/index.html (${kb(Buffer.byteLength(html))}, ${kb(gzipSync(html, { level: 9 }).length)} gzip; ` +
