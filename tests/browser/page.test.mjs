@@ -396,7 +396,7 @@ test('the permalink holds the whole state and round-trips', async () => {
   const snapshot = (p) => p.evaluate(() => ({
     fields: [...document.querySelectorAll('input[data-field], [data-op-text], #op-v, #op-from, #op-to, #op-t')].map((i) => i.value),
     selects: [...document.querySelectorAll('select')].map((s) => s.value),
-    radios: [...document.querySelectorAll('input[type="radio"]:checked')].map((r) => r.value),
+    radios: [...document.querySelectorAll('header input[type="radio"]:checked')].map((r) => r.value),
     theme: document.documentElement.dataset.theme,
     explain: document.querySelector('#explain').open,
     source: document.querySelector('.panel.source').dataset.kind,
@@ -585,6 +585,7 @@ test('keyboard only: Tab reaches every control, arrows orbit the 3D view', async
   await page.locator('#explain').evaluate((d) => { d.open = true; });
   await page.locator('#frame-axes').evaluate((d) => { d.open = true; });
   await page.locator('#file-card').evaluate((d) => { d.open = true; }); // the Convert a file controls too
+  for (const id of ['#keyframes-card', '#davenport-card']) await page.locator(id).evaluate((d) => { d.open = true; }); // and the keyframes' and Davenport's
   await page.waitForFunction(() => document.querySelector('#file-digits').options.length > 1);
   await page.locator('#paste-text').fill('0 0 0 1'); // so the choice buttons exist too
   await page.locator('body').click({ position: { x: 1, y: 1 } });
