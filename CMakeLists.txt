@@ -62,6 +62,7 @@ add_library(rotcalc_core STATIC
   src/core/rotation_vector.cpp
   src/core/euler.cpp
   src/core/batch.cpp
+  src/core/batch_simd.cpp
   src/core/mrp.cpp
   src/core/interpolation.cpp
   src/core/mean.cpp
@@ -88,6 +89,9 @@ if(EMSCRIPTEN)
   option(ROTCALC_SIMD "Build batch.cpp's hand-written WASM SIMD kernels" ON)
   if(ROTCALC_SIMD)
     target_compile_definitions(rotcalc_core PRIVATE ROTCALC_WASM_SIMD=1)
+    # batch_simd.cpp holds only f64x2 kernels (convert()'s matrix check and
+    # Shepperd, Euler angles, rotation vectors), so all of it is SIMD code.
+    set_source_files_properties(src/core/batch_simd.cpp PROPERTIES COMPILE_OPTIONS -msimd128)
   endif()
 endif()
 

@@ -18,7 +18,10 @@
 // in another's time. Every output is checked against RotationArray's (as
 // rotation matrices, so sign and range conventions do not matter).
 //
-//   node --expose-gc bench/bench.mjs [--quick] [--sizes 1e5,1e6] [--native <binary>]
+//   node --expose-gc bench/bench.mjs [--quick] [--sizes 1e5,1e6] [--tasks q2m,m2q] [--native <binary>]
+// --tasks runs only the tasks named (ids: q2m m2q m2euler exp log apply1
+// applyN slerp) and skips the single-conversion, breakdown and heap checks:
+// for measuring a kernel while working on it.
 import { execFileSync } from 'node:child_process';
 import { cpus, loadavg } from 'node:os';
 import { existsSync, mkdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
@@ -38,6 +41,8 @@ const nativeBinary = nativeArg >= 0 ? args[nativeArg + 1] : `${root}build/bench/
 
 const sizesArg = args.indexOf('--sizes'); // e.g. --sizes 1e5,1e6
 const SIZES = sizesArg >= 0 ? args[sizesArg + 1].split(',').map(Number) : quick ? [1e4] : [1e5, 1e6];
+const tasksArg = args.indexOf('--tasks');
+const ONLY = tasksArg >= 0 ? new Set(args[tasksArg + 1].split(',')) : null;
 const REPS = quick ? 3 : 9;
 const WARM = quick ? 1 : 2;
 const HEAP_N = quick ? 1e5 : 1e7;
@@ -139,7 +144,7 @@ function fill(p, src, o) {
   return p;
 }
 
-const TASKS = [
+const ALL_TASKS = [
   {
     id: 'q2m', moved: 4 + 9, title: '1. quaternions -> matrices', width: 9, check: asMatrices.matrices,
     heap: ({ h }, out) => convert('quaternion', h.q, 'matrix', out),
@@ -350,6 +355,8 @@ const TASKS = [
     },
   },
 ];
+const TASKS = ALL_TASKS.filter((task) => !ONLY || ONLY.has(task.id));
+if (ONLY && TASKS.length !== ONLY.size) throw new Error(`bench: unknown task in --tasks ${[...ONLY].join(',')}`);
 
 /** f(rs), then rs freed: the RotationArray contestant holds nothing between runs. */
 function once(rs, f) {
@@ -455,12 +462,14 @@ function single() {
   const forced = measure(fns, SINGLE_N, 1, true);
   return { ...ns, forced, sink };
 }
-const one = single();
-console.log(`\n=== one conversion, fresh objects (${SINGLE_N} times)`);
-console.log(`  Rotation.fromQuaternion(q).toMatrix()                      ${fmt(one.rotcalc)} ns`);
-console.log(`  new Matrix4().makeRotationFromQuaternion(new Quaternion()).toArray()  ${fmt(one.three)} ns`);
-console.log(`  ratio rotcalc / three.js: ${(one.rotcalc / one.three).toFixed(2)}` +
-  ` (with gc() forced before each run: ${fmt(one.forced.rotcalc)} / ${fmt(one.forced.three)} ns = ${(one.forced.rotcalc / one.forced.three).toFixed(2)})`);
+const one = ONLY ? null : single();
+if (one) {
+  console.log(`\n=== one conversion, fresh objects (${SINGLE_N} times)`);
+  console.log(`  Rotation.fromQuaternion(q).toMatrix()                      ${fmt(one.rotcalc)} ns`);
+  console.log(`  new Matrix4().makeRotationFromQuaternion(new Quaternion()).toArray()  ${fmt(one.three)} ns`);
+  console.log(`  ratio rotcalc / three.js: ${(one.rotcalc / one.three).toFixed(2)}` +
+    ` (with gc() forced before each run: ${fmt(one.forced.rotcalc)} / ${fmt(one.forced.three)} ns = ${(one.forced.rotcalc / one.forced.three).toFixed(2)})`);
+}
 
 /** A HeapArray holding a copy of `values`. */
 function onHeap(values) {
@@ -554,7 +563,7 @@ function logNearPi() {
     exact.set([angle * x, angle * y, angle * z], 3 * i);
   }
   const m = convert('angleAxis', aa, 'matrix');
-  const task = TASKS.find((t) => t.id === 'log');
+  const task = ALL_TASKS.find((t) => t.id === 'log');
   const worst = {};
   for (const key of ['three', 'glMatrix', 'convert']) {
     const out = new Float64Array(3 * n);
@@ -624,7 +633,7 @@ function breakdown() {
     return Object.fromEntries(Object.entries(best).map(([k, v]) => [k, median(v)]));
   });
 }
-const parts = await breakdown();
+const parts = ONLY ? {} : await breakdown();
 console.log(`\n=== where RotationArray's time goes: core kernels on data already in the WASM heap (2048 fresh rotations per call, median)`);
 for (const [name, ns] of Object.entries(parts)) console.log(`  ${pad(name, 58)}${lpad(fmt(ns, 2), 8)} ns per rotation`);
 
@@ -652,12 +661,14 @@ function heapCheck() {
   for (const x of live) x.free();
   return { n, before, after, seconds, allocGrowth: memory.byteLength - allocBefore, ok: v.length === 3 * n };
 }
-const heap = heapCheck();
+const heap = ONLY ? null : heapCheck();
+if (heap) {
 console.log(`\n=== heap growth: ${heap.n.toExponential(0).replace('+', '')} rotations of plain Float64Arrays through convert ` +
   `quaternion -> matrix -> euler:ZYX -> quaternion -> rotationVector -> quaternion (${heap.seconds.toFixed(1)} s)`);
 console.log(`  WASM heap before ${heap.before} bytes, after ${heap.after} bytes: growth ${((heap.after - heap.before) / 2 ** 20).toFixed(2)} MiB` +
   ` (at start of this process: ${heapAtStart})`);
 console.log(`  10^5 memory.alloc/free pairs (at most 1000 alive): growth ${heap.allocGrowth} bytes`);
+}
 
 // ---------------------------------------------------------------- targets
 
@@ -683,20 +694,20 @@ for (const n of SIZES) {
     }
   }
   const q2m = r.q2m;
-  lines.push(`${verdict(q2m.heap / q2m.floor <= 1.6)} ${tag(n)} ${pad(TASKS[0].title, 42)} HeapArray / copy-bandwidth floor = ${(q2m.heap / q2m.floor).toFixed(2)} (${fmt(q2m.heap, 2)} / ${fmt(q2m.floor, 2)} ns; need <= 1.6)`);
+  if (q2m) lines.push(`${verdict(q2m.heap / q2m.floor <= 1.6)} ${tag(n)} ${pad(TASKS[0].title, 42)} HeapArray / copy-bandwidth floor = ${(q2m.heap / q2m.floor).toFixed(2)} (${fmt(q2m.heap, 2)} / ${fmt(q2m.floor, 2)} ns; need <= 1.6)`);
   for (const id of ['m2euler', 'exp', 'log', 'slerp']) {
     const ns = r[id];
-    if (ns.native === undefined) continue;
+    if (ns?.native === undefined) continue;
     lines.push(`shown  ${tag(n)} ${pad(TASKS.find((t) => t.id === id).title, 42)} HeapArray / native = ${(ns.heap / ns.native).toFixed(2)}`);
   }
 }
-lines.push(`${verdict(one.rotcalc / one.three <= 3)} one Rotation.fromQuaternion(q).toMatrix() / three.js fresh objects = ${(one.rotcalc / one.three).toFixed(2)} (need <= 3)`);
-const growth = (heap.after - heap.before) / 2 ** 20;
-lines.push(`${verdict(growth <= 4)} WASM heap growth for ${heap.n.toExponential(0).replace('+', '')} rotations of plain arrays through convert = ${growth.toFixed(2)} MiB (need <= 4)`);
-lines.push(`${verdict(heap.allocGrowth === 0)} WASM heap growth for 10^5 alloc/free pairs = ${heap.allocGrowth} bytes (need 0 beyond the largest live set)`);
+if (one) lines.push(`${verdict(one.rotcalc / one.three <= 3)} one Rotation.fromQuaternion(q).toMatrix() / three.js fresh objects = ${(one.rotcalc / one.three).toFixed(2)} (need <= 3)`);
+const growth = heap ? (heap.after - heap.before) / 2 ** 20 : 0;
+if (heap) lines.push(`${verdict(growth <= 4)} WASM heap growth for ${heap.n.toExponential(0).replace('+', '')} rotations of plain arrays through convert = ${growth.toFixed(2)} MiB (need <= 4)`);
+if (heap) lines.push(`${verdict(heap.allocGrowth === 0)} WASM heap growth for 10^5 alloc/free pairs = ${heap.allocGrowth} bytes (need 0 beyond the largest live set)`);
 for (const line of lines) console.log(line);
 console.log(`load average at the end ${loadavg().map((x) => x.toFixed(2)).join(' ')}`);
-if (!heap.ok) {
+if (heap && !heap.ok) {
   console.error('bench: the heap-check results have the wrong shape');
   process.exit(1);
 }

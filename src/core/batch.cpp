@@ -13,6 +13,7 @@
 #endif
 
 #include "core/align.hpp"
+#include "core/batch_simd.hpp"
 #include "core/angle.hpp"
 #include "core/angle_axis.hpp"
 #include "core/interpolation.hpp"
@@ -157,11 +158,7 @@ ROTCALC_SIMD_FN inline v128_t off_diagonal(v128_t u, v128_t n2) {
   return wasm_f64x2_add(wasm_f64x2_div(wasm_f64x2_mul(wasm_f64x2_splat(2.0), u), n2),
                         wasm_f64x2_splat(0.0));
 }
-ROTCALC_SIMD_FN void matrix_pair(const double* p, double* o) {
-  const v128_t a = wasm_v128_load(p), b = wasm_v128_load(p + 2), c = wasm_v128_load(p + 4),
-               d = wasm_v128_load(p + 6);  // [w0 x0] [y0 z0] [w1 x1] [y1 z1]
-  const v128_t w = wasm_i64x2_shuffle(a, c, 0, 2), x = wasm_i64x2_shuffle(a, c, 1, 3),
-               y = wasm_i64x2_shuffle(b, d, 0, 2), z = wasm_i64x2_shuffle(b, d, 1, 3);
+ROTCALC_SIMD_FN void matrix_lanes(v128_t w, v128_t x, v128_t y, v128_t z, double* o) {
   const v128_t ww = wasm_f64x2_mul(w, w), xx = wasm_f64x2_mul(x, x), yy = wasm_f64x2_mul(y, y),
                zz = wasm_f64x2_mul(z, z);
   const v128_t xy = wasm_f64x2_mul(x, y), xz = wasm_f64x2_mul(x, z), yz = wasm_f64x2_mul(y, z);
@@ -182,6 +179,12 @@ ROTCALC_SIMD_FN void matrix_pair(const double* p, double* o) {
   wasm_v128_store(o + 12, wasm_i64x2_shuffle(e3, e4, 1, 3));
   wasm_v128_store(o + 14, wasm_i64x2_shuffle(e5, e6, 1, 3));
   wasm_v128_store(o + 16, wasm_i64x2_shuffle(e7, e8, 1, 3));
+}
+ROTCALC_SIMD_FN void matrix_pair(const double* p, double* o) {
+  const v128_t a = wasm_v128_load(p), b = wasm_v128_load(p + 2), c = wasm_v128_load(p + 4),
+               d = wasm_v128_load(p + 6);  // [w0 x0] [y0 z0] [w1 x1] [y1 z1]
+  matrix_lanes(wasm_i64x2_shuffle(a, c, 0, 2), wasm_i64x2_shuffle(a, c, 1, 3), wasm_i64x2_shuffle(b, d, 0, 2),
+               wasm_i64x2_shuffle(b, d, 1, 3), o);
 }
 }  // namespace
 ROTCALC_SIMD_FN
@@ -550,10 +553,16 @@ BatchResult from_any(const Representation& from, const double* in, std::size_t n
     case Kind::quaternion:
       return from_quaternions(in, n, o.scalar_first, q);
     case Kind::matrix:
+#ifdef ROTCALC_HAVE_SIMD_KERNELS
+      if (!o.orthonormalize) return simd::from_matrices(in, n, o.tolerance, q);
+#endif
       return from_matrices(in, n, o.tolerance, o.orthonormalize, q, nullptr);
     case Kind::angle_axis:
       return from_angle_axis(in, n, o.scale, q);
     case Kind::rotation_vector:
+#ifdef ROTCALC_HAVE_SIMD_KERNELS
+      if (o.scale == radian) return simd::from_rotation_vectors(in, n, q);
+#endif
       return from_rotation_vectors(in, n, o.scale, q);
     case Kind::mrp:
       return from_mrp(in, n, q);
@@ -578,7 +587,11 @@ BatchResult to_any(const Representation& to, const double* q, std::size_t n,
       to_angle_axis(q, n, o.scale, out);
       return {};
     case Kind::rotation_vector:
+#ifdef ROTCALC_HAVE_SIMD_KERNELS
+      simd::to_rotation_vectors(q, n, o.scale, out);
+#else
       to_rotation_vectors(q, n, o.scale, out);
+#endif
       return {};
     case Kind::mrp:
       to_mrp(q, n, out);
@@ -586,7 +599,11 @@ BatchResult to_any(const Representation& to, const double* q, std::size_t n,
     case Kind::rodrigues:
       return to_rodrigues(q, n, out);
     case Kind::euler:
+#ifdef ROTCALC_HAVE_SIMD_KERNELS
+      simd::to_euler(to.seq, q, n, o.scale, out);
+#else
       to_euler(to.seq, q, n, o.scale, out, nullptr);
+#endif
       return {};
   }
   return fail(Status::bad_argument, 0);
@@ -616,12 +633,53 @@ BatchResult raw_quaternions(const double* in, std::size_t n, bool scalar_first, 
   }
   return {};
 }
+
+#ifdef ROTCALC_SIMD_FN
+// raw_quaternions and to_matrices in one step per pair, straight from the
+// input (no block buffer): the range test is raw_quaternions' own sum, and
+// a pair that fails it goes the scalar way (scaled, or reported).
+ROTCALC_SIMD_FN BatchResult raw_matrices(const double* in, std::size_t n, bool scalar_first, double* out) {
+  for (std::size_t i = 0; i < n; i += 2) {
+    if (i + 2 <= n) {
+      const double* p = in + 4 * i;
+      const v128_t a = wasm_v128_load(p), b = wasm_v128_load(p + 2), c = wasm_v128_load(p + 4),
+                   d = wasm_v128_load(p + 6);
+      const v128_t l0 = wasm_i64x2_shuffle(a, c, 0, 2), l1 = wasm_i64x2_shuffle(a, c, 1, 3),
+                   l2 = wasm_i64x2_shuffle(b, d, 0, 2), l3 = wasm_i64x2_shuffle(b, d, 1, 3);
+      // Lanes l0..l3 hold components 0..3 of both: w, x, y, z or x, y, z, w.
+      const v128_t w = scalar_first ? l0 : l3, x = scalar_first ? l1 : l0, y = scalar_first ? l2 : l1,
+                   z = scalar_first ? l3 : l2;
+      const v128_t s = wasm_f64x2_add(
+          wasm_f64x2_add(wasm_f64x2_add(wasm_f64x2_mul(w, w), wasm_f64x2_mul(x, x)), wasm_f64x2_mul(y, y)),
+          wasm_f64x2_mul(z, z));
+      const v128_t ok = wasm_v128_and(wasm_f64x2_ge(s, wasm_f64x2_splat(squares_min)),
+                                      wasm_f64x2_le(s, wasm_f64x2_splat(squares_max)));
+      if (wasm_i64x2_all_true(ok)) {
+        matrix_lanes(w, x, y, z, out + 9 * i);
+        continue;
+      }
+    }
+    alignas(16) double q[8];
+    const std::size_t count = i + 2 <= n ? 2 : 1;
+    BatchResult r = raw_quaternions(in + 4 * i, count, scalar_first, q);
+    to_matrices(q, r.status == Status::ok ? count : r.index, out + 9 * i);
+    if (r.status != Status::ok) {
+      r.index += i;
+      return r;
+    }
+  }
+  return {};
+}
+#endif
 }  // namespace
 
 BatchResult convert(const Representation& from, const double* in, std::size_t n,
                     const Representation& to, const ConvertOptions& options, double* out) {
   const std::size_t wi = width(from.kind), wo = width(to.kind);
   const bool raw = from.kind == Kind::quaternion && to.kind == Kind::matrix;
+#ifdef ROTCALC_SIMD_FN
+  if (raw) return raw_matrices(in, n, options.scalar_first, out);
+#endif
   alignas(16) double q[4 * convert_block];
   for (std::size_t start = 0; start < n; start += convert_block) {
     const std::size_t count = n - start < convert_block ? n - start : convert_block;

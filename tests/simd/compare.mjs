@@ -1,8 +1,13 @@
 // The SIMD build against the scalar build (ROTCALC_SIMD=OFF), bit for bit:
 // every kernel with an f64x2 path (quaternion -> matrix, one rotation
-// applied to many vectors, one rotation per vector) on 10^6 random inputs
-// of mixed scale and a set of edge inputs, odd counts included (the scalar
-// tail of each kernel).
+// applied to many vectors, one rotation per vector, and convert()'s matrix
+// check with Shepperd's quaternion, Euler angles and rotation vectors) on
+// 10^6 random inputs and a set of edge inputs, odd counts included (the
+// scalar tail of each kernel). Quaternions are of mixed scale; matrices
+// are rotations (from random quaternions, the edge ones exact: axis turns,
+// half turns, pivot ties), some perturbed within the tolerance, and every
+// chunk has one bad matrix at a different place, so the status, the index
+// and the elements written before it are compared too.
 //   node tests/simd/compare.mjs SIMD_BUILD.mjs SCALAR_BUILD.mjs
 import { pathToFileURL } from 'node:url';
 import { resolve } from 'node:path';
@@ -23,6 +28,66 @@ function numbers(count) {
   return a;
 }
 
+// Rotation matrices (row-major), 9 per element: random rotations, every 13th
+// an exact edge one, every 7th perturbed by up to 1e-8 per entry (within the
+// default tolerance 1e-6), and one bad matrix (a NaN, a reflection, a
+// non-orthogonal one, by turns) near the end, at a place that moves from
+// chunk to chunk (the kernels stop there).
+const exact = [
+  [1, 0, 0, 0, 1, 0, 0, 0, 1], [1, 0, 0, 0, -1, 0, 0, 0, -1], [-1, 0, 0, 0, 1, 0, 0, 0, -1],
+  [-1, 0, 0, 0, -1, 0, 0, 0, 1], [0, -1, 0, 1, 0, 0, 0, 0, 1], [0, 0, 1, 0, 1, 0, -1, 0, 0],
+  [1, 0, 0, 0, 0, -1, 0, 1, 0], [0, 0, 1, 1, 0, 0, 0, 1, 0], [0, 1, 0, 0, 0, 1, 1, 0, 0],
+  [0, 1, 0, 1, 0, 0, 0, 0, -1], [-1, 0, 0, 0, 0, 1, 0, 1, 0], [0, 0, -1, 0, -1, 0, -1, 0, 0],
+];
+const bad = [[NaN, 0, 0, 0, 1, 0, 0, 0, 1], [-1, 0, 0, 0, 1, 0, 0, 0, 1], [1.1, 0, 0, 0, 1, 0, 0, 0, 1]];
+let chunkNumber = 0;
+function matrices(n) {
+  const m = new Float64Array(9 * n);
+  for (let i = 0; i < n; ++i) {
+    const o = 9 * i;
+    if (i % 13 === 5) {
+      m.set(exact[(i / 13 | 0) % exact.length], o);
+      continue;
+    }
+    let w = next(), x = next(), y = next(), z = next();
+    if (i % 29 === 3) y = z = 0; // a turn about x: pivot ties in the diagonal
+    const l = Math.hypot(w, x, y, z);
+    w /= l, x /= l, y /= l, z /= l;
+    m.set([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], o);
+    if (i % 7 === 0) for (let k = 0; k < 9; ++k) m[o + k] += 1e-8 * next();
+  }
+  const at = n - 1 - ((chunkNumber * 7919) % Math.min(n, 1000)); // odd and even places
+  m.set(bad[chunkNumber % bad.length], 9 * at);
+  chunkNumber++;
+  return m;
+}
+
+// Rotation vectors, 3 per element: random directions with angles of every
+// range the exp kernel distinguishes (below 1e-4, up to pi/2, pi/2 to 3pi/2,
+// a hair either side of pi, beyond 3pi/2, up to 1e3), some exact zeros and
+// axis vectors.
+function rotationVectors(n) {
+  const e = new Float64Array(3 * n);
+  const angles = [() => 1e-4 * Math.abs(next()), () => 1e-9 * next(), () => Math.PI / 2 * next(),
+    () => Math.PI / 2 + Math.PI * Math.abs(next()), () => Math.PI * (1 + 1e-12 * next()), () => 2 * Math.PI * next(),
+    () => 1e3 * next(), () => 0, () => Math.PI, () => Math.PI / 2];
+  for (let i = 0; i < n; ++i) {
+    let x = next(), y = next(), z = next();
+    if (i % 11 === 4) y = z = 0;
+    const l = Math.hypot(x, y, z) || 1;
+    const angle = angles[i % angles.length]();
+    e.set([(x / l) * angle, (y / l) * angle, (z / l) * angle], 3 * i);
+  }
+  return e;
+}
+
+// Representation codes of the binding's convert(): kind | axes << 4, 6, 8 | intrinsic << 10.
+const QUATERNION = 0, MATRIX = 1, ROTATION_VECTOR = 3;
+const euler = (a0, a1, a2, intrinsic) => 6 | (a0 << 4) | (a1 << 6) | (a2 << 8) | (intrinsic ? 1 << 10 : 0);
+const DEGREE = Math.PI / 180;
+
 const N = 1e6 + 1; // odd
 const CHUNK = 50001;
 const kernels = {
@@ -30,13 +95,25 @@ const kernels = {
   'convert quaternion -> matrix': [4, 9, (M, i, n, o) => M.convert(0, i, n, 1, true, 1, 1e-6, false, o)],
   'one rotation per vector (apply_checked)': [7, 3, (M, i, n, o) => M.apply_checked(i, 4, i + 32 * n, 3, n, o)],
   'one rotation, many vectors (apply_checked)': [7, 3, (M, i, n, o) => M.apply_checked(i, 0, i + 32 * n, 3, n, o)],
+  'convert quaternion (x, y, z, w) -> matrix': [4, 9, (M, i, n, o) => M.convert(QUATERNION, i, n, MATRIX, false, 1, 1e-6, false, o)],
+  'convert matrix -> quaternion': [9, 4, (M, i, n, o) => M.convert(MATRIX, i, n, QUATERNION, true, 1, 1e-6, false, o)],
+  "convert matrix -> euler 'ZYX'": [9, 3, (M, i, n, o) => M.convert(MATRIX, i, n, euler(2, 1, 0, true), true, 1, 1e-6, false, o)],
+  "convert matrix -> euler 'xyz' degrees": [9, 3, (M, i, n, o) => M.convert(MATRIX, i, n, euler(0, 1, 2, false), true, DEGREE, 1e-6, false, o)],
+  "convert matrix -> euler 'ZXZ'": [9, 3, (M, i, n, o) => M.convert(MATRIX, i, n, euler(2, 0, 2, true), true, 1, 1e-6, false, o)],
+  "convert matrix -> euler 'yxy'": [9, 3, (M, i, n, o) => M.convert(MATRIX, i, n, euler(1, 0, 1, false), true, 1, 1e-6, false, o)],
+  "convert quaternion -> euler 'YZX'": [4, 3, (M, i, n, o) => M.convert(QUATERNION, i, n, euler(1, 2, 0, true), true, 1, 1e-6, false, o)],
+  'convert matrix -> rotation vector': [9, 3, (M, i, n, o) => M.convert(MATRIX, i, n, ROTATION_VECTOR, true, 1, 1e-6, false, o)],
+  'convert rotation vector -> matrix (exp)': [-3, 9, (M, i, n, o) => M.convert(ROTATION_VECTOR, i, n, MATRIX, true, 1, 1e-6, false, o)],
+  'convert rotation vector -> quaternion': [-3, 4, (M, i, n, o) => M.convert(ROTATION_VECTOR, i, n, QUATERNION, true, 1, 1e-6, false, o)],
+  'convert quaternion -> rotation vector degrees': [4, 3, (M, i, n, o) => M.convert(QUATERNION, i, n, ROTATION_VECTOR, true, DEGREE, 1e-6, false, o)],
 };
 let failures = 0;
-for (const [name, [width, outWidth, call]] of Object.entries(kernels)) {
+for (const [name, [kind, outWidth, call]] of Object.entries(kernels)) {
+  const width = Math.abs(kind); // -3: rotation vectors
   let compared = 0, differ = 0, statusDiffer = 0;
   for (let start = 0; start < N; start += CHUNK) {
     const n = Math.min(CHUNK, N - start);
-    const input = numbers(width * n);
+    const input = width === 9 ? matrices(n) : kind === -3 ? rotationVectors(n) : numbers(width * n);
     if (width === 7) {
       // Unit quaternions for apply (4 n doubles), then the vectors (3 n).
       for (let i = 0; i < n; ++i) {
@@ -50,7 +127,7 @@ for (const [name, [width, outWidth, call]] of Object.entries(kernels)) {
       const at = M.heap_alloc(width * n), out = M.heap_alloc(outWidth * n);
       M.HEAPF64.set(input, at / 8);
       M.HEAPF64.fill(0, out / 8, out / 8 + outWidth * n);
-      const status = call(M, at, n, out) ?? 0;
+      const status = (call(M, at, n, out) ?? 0) + (width === 9 ? `@${M.error_index()}` : '');
       const bits = new BigUint64Array(M.HEAPF64.buffer.slice(out, out + 8 * outWidth * n));
       M.heap_free(at);
       M.heap_free(out);
