@@ -704,15 +704,19 @@ namespace {
 // exactly the scalar rotate()'s operations in its order,
 // t = 2 (u x v), v' = (v + w t) + u x t, so each lane's bits equal
 // rotate()'s. The three vectors are transposed in and out with shuffles.
-// false (nothing written) when either vector or either result is not finite.
-ROTCALC_SIMD_FN bool rotate_pair(const v128_t (&r)[4], const double* p, double* o) {
+// rotate_pair writes nothing and return false when a result
+// is not finite: an overflow inside, or a vector that is not finite (x, y,
+// z enter their results' sums as terms, so a NaN or an infinity among them
+// leaves a NaN or an infinity there: one check on the results finds both).
+// The rotated pair as three lanes (rx, ry, rz), and whether all are finite.
+struct RotatedPair {
+  v128_t x, y, z;
+  bool finite;
+};
+ROTCALC_SIMD_FN inline RotatedPair rotate_lanes(const v128_t (&r)[4], const double* p) {
   const v128_t a = wasm_v128_load(p), b = wasm_v128_load(p + 2), c = wasm_v128_load(p + 4);
   const v128_t x = wasm_i64x2_shuffle(a, b, 0, 3), y = wasm_i64x2_shuffle(a, c, 1, 2),
                z = wasm_i64x2_shuffle(b, c, 0, 3);
-  // As in the scalar check: x - x is 0 for a finite x and NaN otherwise.
-  const v128_t zero = wasm_f64x2_add(
-      wasm_f64x2_add(wasm_f64x2_sub(x, x), wasm_f64x2_sub(y, y)), wasm_f64x2_sub(z, z));
-  if (!wasm_i64x2_all_true(wasm_f64x2_eq(zero, wasm_f64x2_splat(0.0)))) return false;
   const v128_t two = wasm_f64x2_splat(2.0);
   const v128_t &w = r[0], &ux = r[1], &uy = r[2], &uz = r[3];
   const v128_t tx = wasm_f64x2_mul(two, wasm_f64x2_sub(wasm_f64x2_mul(uy, z), wasm_f64x2_mul(uz, y)));
@@ -725,13 +729,21 @@ ROTCALC_SIMD_FN bool rotate_pair(const v128_t (&r)[4], const double* p, double* 
   const v128_t ry = wasm_f64x2_add(wasm_f64x2_add(y, wasm_f64x2_mul(w, ty)), cy);
   const v128_t rz = wasm_f64x2_add(wasm_f64x2_add(z, wasm_f64x2_mul(w, tz)), cz);
   // An overflow inside (|v| near DBL_MAX): leave the pair to the scalar
-  // rotate(), which rescales (see core/quaternion.hpp).
+  // rotate(), which rescales (see core/quaternion.hpp); a bad vector: to the
+  // scalar loop, which reports it. x - x is 0 for a finite x, else NaN.
   const v128_t rzero = wasm_f64x2_add(
       wasm_f64x2_add(wasm_f64x2_sub(rx, rx), wasm_f64x2_sub(ry, ry)), wasm_f64x2_sub(rz, rz));
-  if (!wasm_i64x2_all_true(wasm_f64x2_eq(rzero, wasm_f64x2_splat(0.0)))) return false;
-  wasm_v128_store(o, wasm_i64x2_shuffle(rx, ry, 0, 2));
-  wasm_v128_store(o + 2, wasm_i64x2_shuffle(rz, rx, 0, 3));
-  wasm_v128_store(o + 4, wasm_i64x2_shuffle(ry, rz, 1, 3));
+  return {rx, ry, rz, wasm_i64x2_all_true(wasm_f64x2_eq(rzero, wasm_f64x2_splat(0.0)))};
+}
+ROTCALC_SIMD_FN inline void store_rotated(const RotatedPair& v, double* o) {
+  wasm_v128_store(o, wasm_i64x2_shuffle(v.x, v.y, 0, 2));
+  wasm_v128_store(o + 2, wasm_i64x2_shuffle(v.z, v.x, 0, 3));
+  wasm_v128_store(o + 4, wasm_i64x2_shuffle(v.y, v.z, 1, 3));
+}
+ROTCALC_SIMD_FN bool rotate_pair(const v128_t (&r)[4], const double* p, double* o) {
+  const RotatedPair v = rotate_lanes(r, p);
+  if (!v.finite) return false;
+  store_rotated(v, o);
   return true;
 }
 }  // namespace

@@ -90,6 +90,10 @@ inline F2 atan2_2(F2 y, F2 x, M2& ok) {
   return copysign2(r, y);
 }
 
+// Out of line for the Euler angles' three calls: inlined there it was 3 KB
+// more of .wasm (the package has a size budget) for about 10 % of their time.
+__attribute__((noinline)) F2 atan2_2_call(F2 y, F2 x, M2& ok) { return atan2_2(y, x, ok); }
+
 // quaternion_from_rotation_matrix (matrix.hpp) with its check
 // (check_rotation_unscaled) and quaternion_from_matrix (quaternion.hpp:
 // Shepperd, normalize, canonical) for matrices i and i + 1 at p (row-major,
@@ -178,9 +182,9 @@ bool euler_pair(const Sequence& s, const double* p, double* o) {
   // so the outer angles need no rescaling.
   const F2 scd = c * c + d * d, sab = a * a + b * b;
   M2 ok = in_range(scd) & in_range(sab);
-  const F2 middle = 2.0 * atan2_2(sqrt2(scd), sqrt2(sab), ok);
-  const F2 first = atan2_2(b * c - a * d, a * c + b * d, ok);
-  F2 third = atan2_2(b * c + a * d, a * c - b * d, ok);
+  const F2 middle = 2.0 * atan2_2_call(sqrt2(scd), sqrt2(sab), ok);
+  const F2 first = atan2_2_call(b * c - a * d, a * c + b * d, ok);
+  F2 third = atan2_2_call(b * c + a * d, a * c - b * d, ok);
   if (!all(ok)) return false;
   F2 angle[3];
   if (!s.symmetric) third *= s.sign;

@@ -7,7 +7,8 @@
 // are rotations (from random quaternions, the edge ones exact: axis turns,
 // half turns, pivot ties), some perturbed within the tolerance, and every
 // chunk has one bad matrix at a different place, so the status, the index
-// and the elements written before it are compared too.
+// and the elements written before it are compared too; so for a NaN or an
+// infinity among apply's vectors.
 //   node tests/simd/compare.mjs SIMD_BUILD.mjs SCALAR_BUILD.mjs
 import { pathToFileURL } from 'node:url';
 import { resolve } from 'node:path';
@@ -95,6 +96,8 @@ const kernels = {
   'convert quaternion -> matrix': [4, 9, (M, i, n, o) => M.convert(0, i, n, 1, true, 1, 1e-6, false, o)],
   'one rotation per vector (apply_checked)': [7, 3, (M, i, n, o) => M.apply_checked(i, 4, i + 32 * n, 3, n, o)],
   'one rotation, many vectors (apply_checked)': [7, 3, (M, i, n, o) => M.apply_checked(i, 0, i + 32 * n, 3, n, o)],
+  'apply_checked with a NaN or inf vector per chunk': [-7, 3, (M, i, n, o) => M.apply_checked(i, 4, i + 32 * n, 3, n, o)],
+  'one rotation, a NaN or inf vector per chunk': [-7, 3, (M, i, n, o) => M.apply_checked(i, 0, i + 32 * n, 3, n, o)],
   'convert quaternion (x, y, z, w) -> matrix': [4, 9, (M, i, n, o) => M.convert(QUATERNION, i, n, MATRIX, false, 1, 1e-6, false, o)],
   'convert matrix -> quaternion': [9, 4, (M, i, n, o) => M.convert(MATRIX, i, n, QUATERNION, true, 1, 1e-6, false, o)],
   "convert matrix -> euler 'ZYX'": [9, 3, (M, i, n, o) => M.convert(MATRIX, i, n, euler(2, 1, 0, true), true, 1, 1e-6, false, o)],
@@ -122,12 +125,14 @@ for (const [name, [kind, outWidth, call]] of Object.entries(kernels)) {
         const l = Math.hypot(...q);
         for (let k = 0; k < 4; ++k) q[k] /= l;
       }
+      if (kind === -7) input[4 * n + 3 * (n - 1 - ((chunkNumber * 7919) % Math.min(n, 1000))) + (chunkNumber++ % 3)] = chunkNumber % 2 ? NaN : -Infinity;
     }
     const outs = modules.map((M) => {
       const at = M.heap_alloc(width * n), out = M.heap_alloc(outWidth * n);
       M.HEAPF64.set(input, at / 8);
       M.HEAPF64.fill(0, out / 8, out / 8 + outWidth * n);
-      const status = (call(M, at, n, out) ?? 0) + (width === 9 ? `@${M.error_index()}` : '');
+      const code = call(M, at, n, out) ?? 0;
+      const status = code ? `${code}@${M.error_index()},${M.error_detail(0)}` : '0';
       const bits = new BigUint64Array(M.HEAPF64.buffer.slice(out, out + 8 * outWidth * n));
       M.heap_free(at);
       M.heap_free(out);
