@@ -131,7 +131,11 @@ int power(Address q, std::size_t qs, Address t, std::size_t ts, std::size_t n, A
 }
 int slerp(Address a, std::size_t as, Address b, std::size_t bs, Address t, std::size_t ts,
           std::size_t n, Address o) {
+#if ROTCALC_PAGE
   return report(rotcalc::slerp(in(a), as, in(b), bs, in(t), ts, n, out(o)));
+#else
+  return report(rotcalc::slerp_vectorized(in(a), as, in(b), bs, in(t), ts, n, out(o)));
+#endif
 }
 int mean_accumulate(Address q, Address w, std::size_t n, Address sums) {
   return report(rotcalc::mean_accumulate(in(q), maybe_in(w), n, out(sums)));

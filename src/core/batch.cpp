@@ -350,7 +350,7 @@ BatchResult power(const double* q, std::size_t q_stride, const double* t, std::s
   return {};
 }
 
-BatchResult slerp(const double* a, std::size_t a_stride, const double* b, std::size_t b_stride,
+ROTCALC_KERNEL BatchResult slerp(const double* a, std::size_t a_stride, const double* b, std::size_t b_stride,
                   const double* t, std::size_t t_stride, std::size_t n, double* out) {
   for (std::size_t i = 0; i < n; ++i) {
     Quaternion r;
@@ -359,6 +359,16 @@ BatchResult slerp(const double* a, std::size_t a_stride, const double* b, std::s
     store(r, out + 4 * i);
   }
   return {};
+}
+
+BatchResult slerp_vectorized(const double* a, std::size_t a_stride, const double* b,
+                             std::size_t b_stride, const double* t, std::size_t t_stride,
+                             std::size_t n, double* out) {
+#ifdef ROTCALC_HAVE_SIMD_KERNELS
+  return simd::slerp(a, a_stride, b, b_stride, t, t_stride, n, out);
+#else
+  return slerp(a, a_stride, b, b_stride, t, t_stride, n, out);
+#endif
 }
 
 namespace {

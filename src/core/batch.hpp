@@ -92,6 +92,13 @@ BatchResult power(const double* q, std::size_t q_stride, const double* t, std::s
                   std::size_t n, double* out);
 BatchResult slerp(const double* a, std::size_t a_stride, const double* b, std::size_t b_stride,
                   const double* t, std::size_t t_stride, std::size_t n, double* out);
+// slerp() through f64x2 kernels where the build has them (batch_simd.hpp:
+// the same results bit for bit), else slerp() itself. A second name so that
+// a build that wants the smaller code (the calculator page) links only
+// slerp().
+BatchResult slerp_vectorized(const double* a, std::size_t a_stride, const double* b,
+                             std::size_t b_stride, const double* t, std::size_t t_stride,
+                             std::size_t n, double* out);
 
 // The chordal mean (mean.hpp) over any number of calls: `sums` holds
 // mean_sums_size doubles [scale, M's upper triangle (10), its Kahan

@@ -275,6 +275,52 @@ bool exp_pair(const double* p, double* q) {
   return true;
 }
 
+// slerp (interpolation.cpp) for elements i and i + 1: q0 = a, q1 = b, t.
+// false, with nothing written, when either lane has a non-finite t, q0 = +-q1
+// (a zero difference or sum), a zero p, an angle f W outside sin_cos_2's
+// range (t < 0: extrapolation), an atan2 for std::atan2, or w = 0 at the end.
+bool slerp_pair(const Q2& q0, const Q2& q1, F2 t, double* out) {
+  M2 ok = finite2(t);
+  const F2 dot = q0.w * q1.w + q0.x * q1.x + q0.y * q1.y + q0.z * q1.z;
+  // choose(dot < 0, -1, 1) is exactly -1 or 1, as the select is.
+  const F2 s = select(dot < 0.0, splat(-1.0), splat(1.0));
+  const Q2 b{s * q1.w, s * q1.x, s * q1.y, s * q1.z};
+  const F2 dw = b.w - q0.w, dx = b.x - q0.x, dy = b.y - q0.y, dz = b.z - q0.z;
+  const F2 sw = b.w + q0.w, sx = b.x + q0.x, sy = b.y + q0.y, sz = b.z + q0.z;
+  const F2 difference = dw * dw + dx * dx + dy * dy + dz * dz, sum = sw * sw + sx * sx + sy * sy + sz * sz;
+  ok &= in_range(difference) & in_range(sum);  // stable_norm's plain branch
+  const F2 omega = 2.0 * atan2_2(sqrt2(difference), sqrt2(sum), ok);
+  const M2 back = t > 0.5;
+  const Q2 u{select(back, b.w, q0.w), select(back, b.x, q0.x), select(back, b.y, q0.y), select(back, b.z, q0.z)};
+  const Q2 v{select(back, q0.w, b.w), select(back, q0.x, b.x), select(back, q0.y, b.y), select(back, q0.z, b.z)};
+  const F2 f = select(back, 1.0 - t, t);
+  const F2 c = s * dot;
+  const Q2 p{v.w - c * u.w, v.x - c * u.x, v.y - c * u.y, v.z - c * u.z};
+  const F2 pp = p.w * p.w + p.x * p.x + p.y * p.y + p.z * p.z;
+  ok &= in_range(pp);  // np > 0
+  const F2 np = sqrt2(pp);
+  const F2 angle = f * omega;
+  F2 sf, cf;
+  sin_cos_2(angle, sf, cf, ok);
+  const F2 k = sf / np;
+  // normalize (the plain branch), then canonical.
+  const Q2 r{cf * u.w + k * p.w, cf * u.x + k * p.x, cf * u.y + k * p.y, cf * u.z + k * p.z};
+  const F2 rr = r.w * r.w + r.x * r.x + r.y * r.y + r.z * r.z;
+  const F2 n = sqrt2(rr);
+  const F2 uw = r.w / n;
+  ok &= in_range(rr) & (uw != 0.0);
+  if (!all(ok)) return false;
+  const F2 sign = copysign2(splat(1.0), uw);
+  store_quaternions({sign * uw + 0.0, sign * (r.x / n) + 0.0, sign * (r.y / n) + 0.0, sign * (r.z / n) + 0.0}, out);
+  return true;
+}
+
+// Quaternions i and i + 1 of an operand with stride 4, or the one of stride 0 twice.
+inline Q2 load_operand(const double* p, std::size_t stride, std::size_t i) {
+  if (stride == 0) return {splat(p[0]), splat(p[1]), splat(p[2]), splat(p[3])};
+  return load_quaternions(p + 4 * i);
+}
+
 // Angles computed in radians into `scale`, as batch.cpp's to_units.
 void to_units(double* out, std::size_t count, double scale) {
   if (scale == radian) return;
@@ -300,6 +346,23 @@ BatchResult from_rotation_vectors(const double* in, std::size_t n, double* q) {
   for (std::size_t i = 0; i < n; i += 2) {
     if (i + 2 <= n && exp_pair(in + 3 * i, q + 4 * i)) continue;
     BatchResult r = rotcalc::from_rotation_vectors(in + 3 * i, i + 2 <= n ? 2 : 1, radian, q + 4 * i);
+    if (r.status != Status::ok) {
+      r.index += i;
+      return r;
+    }
+  }
+  return {};
+}
+
+BatchResult slerp(const double* a, std::size_t a_stride, const double* b, std::size_t b_stride,
+                  const double* t, std::size_t t_stride, std::size_t n, double* out) {
+  for (std::size_t i = 0; i < n; i += 2) {
+    if (i + 2 <= n &&
+        slerp_pair(load_operand(a, a_stride, i), load_operand(b, b_stride, i),
+                   t_stride == 0 ? splat(t[0]) : F2{t[i], t[i + 1]}, out + 4 * i))
+      continue;
+    BatchResult r = rotcalc::slerp(a + a_stride * i, a_stride, b + b_stride * i, b_stride, t + t_stride * i,
+                                   t_stride, i + 2 <= n ? 2 : 1, out + 4 * i);
     if (r.status != Status::ok) {
       r.index += i;
       return r;

@@ -1,9 +1,9 @@
 // The SIMD build against the scalar build (ROTCALC_SIMD=OFF), bit for bit:
 // every kernel with an f64x2 path (quaternion -> matrix, one rotation
-// applied to many vectors, one rotation per vector, and convert()'s matrix
-// check with Shepperd's quaternion, Euler angles and rotation vectors) on
-// 10^6 random inputs and a set of edge inputs, odd counts included (the
-// scalar tail of each kernel). Quaternions are of mixed scale; matrices
+// applied to many vectors, one rotation per vector, slerp, and convert()'s
+// matrix check with Shepperd's quaternion, Euler angles, rotation vectors
+// and the exp map) on 10^6 random inputs and a set of edge inputs, odd
+// counts included (the scalar tail of each kernel). Quaternions are of mixed scale; matrices
 // are rotations (from random quaternions, the edge ones exact: axis turns,
 // half turns, pivot ties), some perturbed within the tolerance, and every
 // chunk has one bad matrix at a different place, so the status, the index
@@ -84,6 +84,31 @@ function rotationVectors(n) {
   return e;
 }
 
+// slerp's operands, 9 per element: q0 (4 n), q1 (4 n), t (n). Unit
+// quaternions, every 9th pair equal, opposite or a hair apart; t of every
+// branch (0, up to and past 1/2, 1, extrapolation both ways), and near the
+// end of each chunk a t that is NaN or too large to extrapolate.
+function slerpOperands(n) {
+  const x = new Float64Array(9 * n);
+  const unit = (o) => {
+    for (let k = 0; k < 4; ++k) x[o + k] = next();
+    const l = Math.hypot(x[o], x[o + 1], x[o + 2], x[o + 3]);
+    for (let k = 0; k < 4; ++k) x[o + k] /= l;
+  };
+  const ts = [0, 0.3, 0.5, 0.5000000001, 0.7, 1, -0.5, 1.5, 0.25];
+  for (let i = 0; i < n; ++i) {
+    unit(4 * i);
+    unit(4 * n + 4 * i);
+    const kind = i % 9;
+    if (kind === 1) for (let k = 0; k < 4; ++k) x[4 * n + 4 * i + k] = x[4 * i + k];
+    if (kind === 2) for (let k = 0; k < 4; ++k) x[4 * n + 4 * i + k] = -x[4 * i + k];
+    if (kind === 3) for (let k = 0; k < 4; ++k) x[4 * n + 4 * i + k] = x[4 * i + k] + 1e-9 * next();
+    x[8 * n + i] = ts[(i * 7) % ts.length] + (i % 5 === 0 ? 0 : 0.01 * next());
+  }
+  x[8 * n + n - 1 - ((chunkNumber * 7919) % Math.min(n, 1000))] = chunkNumber++ % 2 ? NaN : 1e308;
+  return x;
+}
+
 // Representation codes of the binding's convert(): kind | axes << 4, 6, 8 | intrinsic << 10.
 const QUATERNION = 0, MATRIX = 1, ROTATION_VECTOR = 3;
 const euler = (a0, a1, a2, intrinsic) => 6 | (a0 << 4) | (a1 << 6) | (a2 << 8) | (intrinsic ? 1 << 10 : 0);
@@ -98,6 +123,8 @@ const kernels = {
   'one rotation, many vectors (apply_checked)': [7, 3, (M, i, n, o) => M.apply_checked(i, 0, i + 32 * n, 3, n, o)],
   'apply_checked with a NaN or inf vector per chunk': [-7, 3, (M, i, n, o) => M.apply_checked(i, 4, i + 32 * n, 3, n, o)],
   'one rotation, a NaN or inf vector per chunk': [-7, 3, (M, i, n, o) => M.apply_checked(i, 0, i + 32 * n, 3, n, o)],
+  'slerp (RotationArray.slerp), t per element': [-9, 4, (M, i, n, o) => M.slerp(i, 4, i + 32 * n, 4, i + 64 * n, 1, n, o)],
+  'slerp, one q0 and one t for all': [-9, 4, (M, i, n, o) => M.slerp(i, 0, i + 32 * n, 4, i + 64 * n + 8, 0, n, o)],
   'convert quaternion (x, y, z, w) -> matrix': [4, 9, (M, i, n, o) => M.convert(QUATERNION, i, n, MATRIX, false, 1, 1e-6, false, o)],
   'convert matrix -> quaternion': [9, 4, (M, i, n, o) => M.convert(MATRIX, i, n, QUATERNION, true, 1, 1e-6, false, o)],
   "convert matrix -> euler 'ZYX'": [9, 3, (M, i, n, o) => M.convert(MATRIX, i, n, euler(2, 1, 0, true), true, 1, 1e-6, false, o)],
@@ -116,7 +143,7 @@ for (const [name, [kind, outWidth, call]] of Object.entries(kernels)) {
   let compared = 0, differ = 0, statusDiffer = 0;
   for (let start = 0; start < N; start += CHUNK) {
     const n = Math.min(CHUNK, N - start);
-    const input = width === 9 ? matrices(n) : kind === -3 ? rotationVectors(n) : numbers(width * n);
+    const input = kind === 9 ? matrices(n) : kind === -9 ? slerpOperands(n) : kind === -3 ? rotationVectors(n) : numbers(width * n);
     if (width === 7) {
       // Unit quaternions for apply (4 n doubles), then the vectors (3 n).
       for (let i = 0; i < n; ++i) {
