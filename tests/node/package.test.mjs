@@ -23,11 +23,14 @@ const S = Math.SQRT1_2;
 // angles, rotation groups and reduce add 15.9 KB of .wasm (5.3 KB of it
 // gzipped as base64), 3.8 KB of JS and 1.9 KB of d.ts, CHANGELOG and facade
 // gzipped: 149.6 KB packed, 443.9 KB unpacked; the batch forms of the
-// single-value methods on RotationArray 151.9 KB and 455.5 KB. Shipping the
-// .wasm beside the module instead of as base64 would free about 15 KB (but
-// needs a loader that Node, browsers and bundlers all resolve).
-const MAX_PACKED = 156 * 1024;
-const MAX_UNPACKED = 468 * 1024; // 455.5 KB now (the CHANGELOG ships too)
+// single-value methods on RotationArray 151.9 KB and 455.5 KB. The f64x2
+// kernels of convert (matrix check and quaternion, Euler angles, rotation
+// vectors, exp) and slerp add 13.7 KB of .wasm (7.4 KB gzipped as base64):
+// 158.7 KB packed, 472.1 KB unpacked. Shipping the .wasm beside the module
+// instead of as base64 would free about 15 KB (but needs a loader that
+// Node, browsers and bundlers all resolve).
+const MAX_PACKED = 160 * 1024;
+const MAX_UNPACKED = 476 * 1024; // 472.1 KB now (the CHANGELOG ships too)
 
 function run(file, cwd = project.app) {
   const r = spawnSync(process.execPath, [file], { cwd, encoding: 'utf8' });
