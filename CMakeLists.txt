@@ -82,7 +82,8 @@ if(NOT MSVC)
   target_compile_options(rotcalc_core PRIVATE -Wall -Wextra -Wpedantic)
 endif()
 # WASM SIMD for the hand-written f64x2 kernels of batch.cpp (apply and
-# quaternion -> matrix, two per step), enabled per function there.
+# quaternion -> matrix, two per step, enabled per function there) and
+# batch_simd.cpp (convert's other kernels and slerp).
 # ROTCALC_SIMD=OFF builds the scalar kernels alone (same results, bit for
 # bit: scripts/simd-check) for engines without WASM SIMD.
 if(EMSCRIPTEN)

@@ -7,6 +7,8 @@
 // Hand-written WASM SIMD for the functions marked ROTCALC_SIMD_FN (CMake
 // option ROTCALC_SIMD): enabled per function, so the rest of the module compiles
 // as before (with -msimd128 for the whole file the .wasm grew by 7 KB).
+// These are apply and quaternion -> matrix; the other f64x2 kernels, which
+// convert() and slerp_vectorized() reach, are in batch_simd.cpp.
 #if defined(__EMSCRIPTEN__) && defined(ROTCALC_WASM_SIMD)
 #include <wasm_simd128.h>
 #define ROTCALC_SIMD_FN __attribute__((target("simd128")))
