@@ -62,6 +62,7 @@ set(ROTCALC_CORE_SOURCES
   src/core/rotation_vector.cpp
   src/core/euler.cpp
   src/core/batch.cpp
+  src/core/batch_simd.cpp
   src/core/mrp.cpp
   src/core/interpolation.cpp
   src/core/mean.cpp
@@ -74,11 +75,17 @@ set(ROTCALC_CORE_SOURCES
   src/core/davenport.cpp
   src/core/groups.cpp)
 # WASM SIMD for the hand-written f64x2 kernels of batch.cpp (apply and
-# quaternion -> matrix, two per step), enabled per function there.
+# quaternion -> matrix, two per step, enabled per function there) and
+# batch_simd.cpp (convert's other kernels and slerp).
 # ROTCALC_SIMD=OFF builds the scalar kernels alone (same results, bit for
 # bit: scripts/simd-check) for engines without WASM SIMD.
 if(EMSCRIPTEN)
   option(ROTCALC_SIMD "Build batch.cpp's hand-written WASM SIMD kernels" ON)
+  if(ROTCALC_SIMD)
+    # batch_simd.cpp holds only f64x2 kernels (convert()'s matrix check and
+    # Shepperd, Euler angles, rotation vectors), so all of it is SIMD code.
+    set_source_files_properties(src/core/batch_simd.cpp PROPERTIES COMPILE_OPTIONS -msimd128)
+  endif()
 endif()
 # The core as a static library; built twice under Emscripten (the package's
 # module, and the page's, compiled for size).
