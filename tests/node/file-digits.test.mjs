@@ -5,7 +5,7 @@
 // hand-picked ties and boundaries, and random doubles of every kind.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { numberText, writeNumber } from '../../web/file/digits.mjs';
+import { numberText, readNumber, writeNumber } from '../../web/file/digits.mjs';
 import { random } from './helpers.mjs';
 
 /** The oracle, written out here (not imported): the engine's shortest text, or toPrecision read back. */
@@ -92,4 +92,50 @@ test('writeNumber writes ASCII at the position it is given and returns the end',
   assert.equal(String.fromCharCode(...buf.subarray(0, end + 1)), 'xxx-0.30000000000000004x');
   assert.equal(writeNumber(-0, 6, buf, 0), 1);
   assert.equal(buf[0], 48);
+});
+
+// readNumber: the converter's grammar, here as the oracle's regular expression, and Number() for the value.
+const PLAIN = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
+
+function reads(texts) {
+  const wrong = [];
+  for (const t of texts) {
+    const got = readNumber(`[${t}]`, 1, t.length + 1); // within a longer text, as in a line
+    const want = PLAIN.test(t) ? Number(t) : NaN;
+    // NaN from readNumber means "read it the general way": allowed for any text, never a different number.
+    if (got === got && !Object.is(got, want) && wrong.length < 10) wrong.push(`${JSON.stringify(t)} read as ${got}, Number() gives ${want}`);
+  }
+  assert.deepEqual(wrong, []);
+}
+
+test('readNumber: plain decimals read as Number() reads them; anything else is left to the general reader', () => {
+  reads(['0', '-0', '+0', '0.', '.0', '00012', '1.5E3', '.5e-3', '1.e3', '0.1', '0.30000000000000004', '0.7071067811865476',
+    '-0.9999550441279798', '9007199254740993', '9007199254740992.5', '1e22', '1e23', '1.7976931348623157e308', '5e-324',
+    '1e400', '-1e400', '123456789012345678', '1234567890123456.7', '0.000000000000000000001234567890123456']);
+  for (const t of ['', '.', '-', '+', 'e5', '1e', '1e+', '1,5', ' 1', '1 ', '0x10', '--1', '1..2', '1e5.5', 'Infinity', 'NaN', '1_0', '\u22121']) {
+    assert.ok(Number.isNaN(readNumber(t, 0, t.length)), `${JSON.stringify(t)} is not read`);
+  }
+  // Exact answers for texts the fast reader takes (the values a quaternion file holds):
+  assert.equal(readNumber('0.7071067811865476', 0, 18), Math.SQRT1_2);
+  assert.ok(Object.is(readNumber('-0', 0, 2), -0));
+  assert.equal(readNumber('x-0.5e1y', 1, 7), -5);
+});
+
+test('readNumber: random decimals of 1 to 18 digits, and the 17-digit midpoints between doubles', () => {
+  const next = random(4711);
+  const texts = [];
+  for (let i = 0; i < 20000; ++i) {
+    const x = (2 * next() - 1) * (2 * next() - 1) * 10 ** Math.floor(12 * next() - 6);
+    texts.push(String(x), x.toPrecision(1 + (i % 17)), x.toFixed(i % 20), x.toExponential(i % 17));
+    let t = '';
+    const n = 1 + Math.floor(18 * next());
+    for (let j = 0; j < n; ++j) t += Math.floor(10 * next());
+    const dot = Math.floor((n + 1) * next());
+    t = `${t.slice(0, dot)}.${t.slice(dot)}`;
+    if (next() < 0.3) t += `e${Math.floor(40 * next()) - 20}`;
+    texts.push(next() < 0.5 ? `-${t}` : t);
+    const y = next();
+    texts.push((y + y * 2 ** -53).toPrecision(17)); // near a midpoint
+  }
+  reads(texts);
 });

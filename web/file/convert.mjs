@@ -15,6 +15,7 @@
 // not part of the rotation pass through unchanged, in place: the output
 // columns stand where the first rotation column stood.
 import { formatNumber } from '../../src/js/format.mjs';
+import { NUMBER_BYTES, readNumber, writeNumber } from './digits.mjs';
 
 /** A problem with the file or the options: its message is for people. */
 export class FileError extends Error {
@@ -566,6 +567,7 @@ export function createConverter(lib, options = {}) {
         }
       };
       const isRotation = plan.isRotation;
+      const precision = output.precision;
       for (let i = 0; i < n; ++i) {
         if (preview.after.rows.length < PREVIEW_ROWS) {
           const out = cellsOf(i);
@@ -580,10 +582,9 @@ export function createConverter(lib, options = {}) {
             for (let g = 0; g < groups.length; ++g) {
               const col = columns[g];
               for (let k = i * groups[g].width, end = k + groups[g].width; k < end; ++k) {
-                const t = fmt(col[k]);
-                ensure(t.length + 2);
+                ensure(NUMBER_BYTES + 1);
                 if (sep) buf[pos++] = 44;
-                for (let j = 0; j < t.length; ++j) buf[pos++] = t.charCodeAt(j);
+                pos = writeNumber(col[k], precision, buf, pos);
                 sep = true;
               }
             }
@@ -664,6 +665,45 @@ export function createConverter(lib, options = {}) {
       return out;
     };
     const unquote = (x) => { const t = x.trim(); return /^".*"$/s.test(t) ? t.slice(1, -1).replace(/""/g, '"') : t; };
+    // A plain CSV line (no quotes) read without splitting it: the rotation's
+    // numbers straight into the chunk (readNumber), the other cells cut out
+    // as they are. Anything else (a cell that is not a plain decimal, a count
+    // that differs) returns false, and the line is read the general way,
+    // which words its problem.
+    let slotOf = null; // column -> place in the rotation, or -1
+    const quickRow = (t) => {
+      if (t.indexOf('"') >= 0) return false;
+      const count = plan.count;
+      const w = plan.width;
+      if (!slotOf) {
+        slotOf = new Int32Array(count).fill(-1);
+        plan.columns.forEach((c, k) => { slotOf[c] = k; });
+      }
+      if (!flatValues) flatValues = new Float64Array(w * CHUNK_ROWS);
+      const base = flatRows * w;
+      const cells = new Array(count);
+      let from = 0;
+      for (let c = 0; c < count; ++c) {
+        let to = t.indexOf(',', from);
+        if (to < 0) {
+          if (c !== count - 1) return false;
+          to = t.length;
+        } else if (c === count - 1) return false;
+        const slot = slotOf[c];
+        if (slot >= 0) {
+          const x = readNumber(t, from, to);
+          if (x !== x) return false;
+          flatValues[base + slot] = x;
+        } else {
+          cells[c] = t.slice(from, to);
+        }
+        from = to + 1;
+      }
+      pending.push({ cells, nums: null, slot: flatRows, at: line, text: t, raw: undefined });
+      flatRows += 1;
+      if (pending.length >= CHUNK_ROWS) flush();
+      return true;
+    };
     const take = (raw) => {
       line += 1;
       const t = raw.endsWith('\r') ? raw.slice(0, -1) : raw;
@@ -683,12 +723,13 @@ export function createConverter(lib, options = {}) {
         }
         plan = makePlan(null, cells.length);
       }
+      if (delimiter === ',' && t === trimmed && output.format !== 'npy' && preview.before.rows.length >= PREVIEW_ROWS && quickRow(t)) return;
       const cells = split(t);
       const nums = new Array(cells.length);
       for (let c = 0; c < cells.length; ++c) {
         if (plan.isRotation.has(c) || output.format === 'npy') nums[c] = numberOf(cells[c]);
       }
-      row(cells, null, line, trimmed);
+      row(cells, nums, line, trimmed);
     };
     return {
       write(bytes, last) {
