@@ -215,12 +215,12 @@ function outputGroups(output) {
 }
 
 /** The numbers of one output group for a chunk of rotations (flat). */
-function exportGroup(g, rs, output) {
+function exportGroup(g, rs, output, out) {
   switch (g.kind) {
-    case 'quat': return rs.toQuaternions({ scalarFirst: output.scalarFirst });
-    case 'matrix': return rs.toMatrices();
-    case 'rotvec': return rs.toRotationVectors({ degrees: output.degrees });
-    default: return rs.toEuler(output.seq, { degrees: output.degrees });
+    case 'quat': return rs.toQuaternions({ scalarFirst: output.scalarFirst }, out);
+    case 'matrix': return rs.toMatrices(out);
+    case 'rotvec': return rs.toRotationVectors({ degrees: output.degrees }, out);
+    default: return rs.toEuler(output.seq, { degrees: output.degrees }, out);
   }
 }
 
@@ -235,7 +235,8 @@ const csvCell = (text) => (/[",\n\r]/.test(text) ? `"${text.replace(/"/g, '""')}
 
 /**
  * A streaming converter. write(bytes) takes the file's bytes in any pieces
- * and returns output pieces (Uint8Array); end() returns the last pieces and
+ * and returns output pieces (Uint8Array, valid until the next write() or
+ * end(): their memory is reused, so copy them or hand them on at once); end() returns the last pieces and
  * `head` (bytes that go before all the others: the .npy header, known only
  * at the end). Throws FileError on a bad file, a bad option or (without
  * skipBad) the first bad row.
@@ -481,11 +482,21 @@ export function createConverter(lib, options = {}) {
       if (rowsNow.length === 0) return;
       if (!rs) rs = build(fill(rowsNow));
     }
-    if (opt.frames) rs = rs.changeBasis(opt.frames.from, opt.frames.to);
-    const columns = groups.map((g) => exportGroup(g, rs, output));
-    stats.rows += rowsNow.length;
+    if (opt.frames) {
+      const changed = rs.changeBasis(opt.frames.from, opt.frames.to);
+      rs.free();
+      rs = changed;
+    }
+    // Into arrays kept from chunk to chunk, and the WASM memory given back at
+    // once: a million rows leave no garbage of this size behind.
+    const n = rowsNow.length;
+    if (!exported) exported = groups.map((g) => new Float64Array(g.width * CHUNK_ROWS));
+    const columns = groups.map((g, k) => exportGroup(g, rs, output, exported[k].subarray(0, g.width * n)));
+    rs.free();
+    stats.rows += n;
     emitRows(rowsNow, columns);
   }
+  let exported = null;
 
   // ---- writing
 
@@ -547,13 +558,21 @@ export function createConverter(lib, options = {}) {
       // CSV: straight into bytes (numbers are ASCII): no strings joined per
       // line and no text to encode, which were half the time of a large file.
       const passCells = stats.delimiter === ',';
-      let buf = new Uint8Array(n * (outWidth * 20 + 2 * count) + 64);
-      let pos = 0;
+      // One buffer kept from chunk to chunk: the pieces are valid until the next write().
+      const start = csvUsed;
+      if (!csvBuffer || csvBuffer.length < start + n * (outWidth * 20 + 2 * count) + 64) {
+        const grown = new Uint8Array(Math.max(2 * (csvBuffer?.length ?? 0), start + n * (outWidth * 24 + 2 * count) + 64));
+        if (csvBuffer) grown.set(csvBuffer.subarray(0, start));
+        csvBuffer = grown;
+      }
+      let buf = csvBuffer;
+      let pos = start;
       const ensure = (extra) => {
         if (pos + extra <= buf.length) return;
         const grown = new Uint8Array(Math.max(2 * buf.length, pos + extra));
         grown.set(buf.subarray(0, pos));
         buf = grown;
+        csvBuffer = grown;
       };
       const write = (text) => { // UTF-8; the ASCII part byte by byte
         ensure(3 * text.length + 1);
@@ -601,7 +620,8 @@ export function createConverter(lib, options = {}) {
         ensure(1);
         buf[pos++] = 10;
       }
-      parts.push(buf.subarray(0, pos));
+      parts.push(buf.subarray(start, pos));
+      csvUsed = pos;
       return;
     }
     for (let i = 0; i < n; ++i) {
@@ -984,8 +1004,11 @@ export function createConverter(lib, options = {}) {
     return textReader();
   }
 
+  let csvBuffer = null; // the CSV output's bytes, reused by each write()
+  let csvUsed = 0;
   function take(bytes, last) {
     parts = [];
+    csvUsed = 0;
     total += bytes.length;
     if (!reader) {
       const head = new Uint8Array(firstBytes.length + bytes.length);
@@ -1049,7 +1072,9 @@ export function createConverter(lib, options = {}) {
 export function convertBytes(lib, bytes, options, chunkBytes = 65536) {
   const conv = createConverter(lib, options);
   const pieces = [];
-  for (let at = 0; at < bytes.length; at += chunkBytes) pieces.push(...conv.write(bytes.subarray(at, Math.min(bytes.length, at + chunkBytes))));
+  for (let at = 0; at < bytes.length; at += chunkBytes) {
+    for (const p of conv.write(bytes.subarray(at, Math.min(bytes.length, at + chunkBytes)))) pieces.push(p.slice()); // valid until the next write()
+  }
   const { parts, head } = conv.end();
   pieces.push(...parts);
   const length = head.length + pieces.reduce((s, p) => s + p.length, 0);

@@ -34,6 +34,17 @@ for (let k = 0; k < 23; ++k) {
   P_LO[k] = POW10[k] - P_HI[k];
 }
 
+// The decimal exponent of a double from its binary one (exp field 0..2047):
+// floor(log10 2^(exp - 1023)), one more from the power of ten above it on.
+// Only a guess near a power of ten; exponentFor checks it exactly.
+const DECIMAL = new Int16Array(2048);
+const NEXT_POWER = new Float64Array(2048);
+for (let exp = 1; exp < 2047; ++exp) {
+  const d = Math.floor((exp - 1023) * Math.LOG10_2);
+  DECIMAL[exp] = d;
+  NEXT_POWER[exp] = Number(`1e${d + 1}`);
+}
+
 const bits = new Float64Array(1);
 const words = new Uint32Array(bits.buffer); // [1]: sign, exponent and the mantissa's top 20 bits (little-endian)
 
@@ -191,7 +202,7 @@ function writeShortest(x, buf, pos) {
   bits[0] = 0;
   words[1] = (exp - 53) << 20; // half an ulp of a: 2^(exp - 1023 - 53)
   const halfUlp = bits[0];
-  const e = exponentFor(a, 17, Math.floor(Math.log10(a)), 22);
+  const e = exponentFor(a, 17, a >= NEXT_POWER[exp] ? DECIMAL[exp] + 1 : DECIMAL[exp], 22);
   if (e !== e) return fallback(x, 'full', buf, pos);
   // y = a * 10^k = pHi + pLo, 10^16 <= y < 10^17: pHi is an integer (above 2^53), |pLo| <= 8.
   const u = halfUlp * POW10[16 - e]; // exact

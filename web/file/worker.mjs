@@ -20,12 +20,15 @@ async function convert({ module, file, options }) {
   const lib = await init();
   const started = performance.now();
   const conv = createConverter(lib, options);
+  // The converter's pieces are copied (its memory is reused) and gathered
+  // into one Blob part per few megabytes: the Blob holds them outside this
+  // heap, so the worker holds a few megabytes however large the output.
   const blobs = [];
   let gathered = [];
   let gatheredBytes = 0;
   const keep = (pieces) => {
     for (const p of pieces) {
-      gathered.push(p);
+      gathered.push(p.slice());
       gatheredBytes += p.length;
     }
     if (gatheredBytes >= BLOB_BYTES) {
