@@ -7,8 +7,11 @@
 //           size before the conversion (target <= 200 MB for the worker);
 //           the browser process's growth is printed too: it holds the
 //           result's Blob (176 MB of text), which is not the worker's memory
+//   cpu     the CPU seconds the renderer processes used meanwhile (from
+//           /proc): on a shared machine the time above includes waiting
+//           for a core, this does not
 // Prints numbers (and the machine's load); never fails on them.
-//   node scripts/file-budget.mjs [--rows N] [--runs N]
+//   node scripts/file-budget.mjs [--rows N] [--runs N] [--digits full|3..17]
 import { mkdirSync, readFileSync, readdirSync, writeFileSync, existsSync } from 'node:fs';
 import { join } from 'node:path';
 import os from 'node:os';
@@ -19,9 +22,9 @@ import { startServer } from './serve.mjs';
 import { CHROMIUM_ARGS } from '../tests/browser/browser.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
-const { values: opts } = parseArgs({ options: { rows: { type: 'string', default: '1000000' }, runs: { type: 'string', default: '3' }, help: { type: 'boolean', short: 'h' } } });
+const { values: opts } = parseArgs({ options: { rows: { type: 'string', default: '1000000' }, runs: { type: 'string', default: '3' }, digits: { type: 'string', default: 'full' }, help: { type: 'boolean', short: 'h' } } });
 if (opts.help) {
-  console.log('usage: node scripts/file-budget.mjs [--rows N] [--runs N]   (after ./scripts/build)');
+  console.log('usage: node scripts/file-budget.mjs [--rows N] [--runs N] [--digits full|3..17]   (after ./scripts/build)');
   process.exit(0);
 }
 const rows = Number(opts.rows);
@@ -44,6 +47,18 @@ if (!existsSync(path)) {
   writeFileSync(path, parts.join(''));
 }
 const fileMB = readFileSync(path).length / 1e6;
+
+const TICKS = 100; // clock ticks per second in /proc/<pid>/stat (USER_HZ)
+/** CPU seconds (user + system) a process has used, or 0 when it is gone. */
+function cpuSeconds(pid) {
+  try {
+    const stat = readFileSync(`/proc/${pid}/stat`, 'utf8');
+    const f = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
+    return (Number(f[11]) + Number(f[12])) / TICKS;
+  } catch {
+    return 0;
+  }
+}
 
 /** Descendant processes of pid: { pid, type, rssKB }. */
 function tree(pid) {
@@ -104,10 +119,13 @@ for (let run = 0; run < runs; ++run) {
     timeline.push(now);
     browserPeak = Math.max(browserPeak, browserRss());
   }, 20);
+  if (opts.digits !== 'full') await page.selectOption('#file-digits', opts.digits);
+  const cpuBefore = new Map(renderers().map((p) => [p.pid, cpuSeconds(p.pid)]));
   const t0 = performance.now();
   await page.setInputFiles('#file-input', path);
   await page.waitForSelector('#file-download:not([hidden]), #file-error:not(:empty)', { timeout: 600000 });
   const wall = performance.now() - t0;
+  const cpu = renderers().reduce((sum, p) => sum + cpuSeconds(p.pid) - (cpuBefore.get(p.pid) ?? 0), 0);
   clearInterval(timer);
   await page.waitForTimeout(2000);
   const after = Math.max(...renderers().map((p) => p.rssKB));
@@ -116,17 +134,17 @@ for (let run = 0; run < runs; ++run) {
   if (error) throw new Error(error);
   const rate = await page.textContent('#file-rate');
   const worker = Number(/in (\d+\.\d+) s/.exec(rate)[1]);
-  results.push({ wall, worker, peakMB: mb(peak), beforeMB: mb(before), browserGrowthMB: mb(browserPeak - browserBefore), status: await page.textContent('#file-status') });
+  results.push({ wall, worker, cpu, peakMB: mb(peak), beforeMB: mb(before), browserGrowthMB: mb(browserPeak - browserBefore), status: await page.textContent('#file-status') });
   await context.close();
 }
 await client.close();
 server.close();
 
 const median = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
-console.log(`file: ${rows.toLocaleString('en')} quaternion rows, ${fileMB.toFixed(1)} MB of CSV -> matrices CSV, ${runs} runs; load average ${os.loadavg().map((x) => x.toFixed(2)).join(', ')} on ${os.cpus().length} cores`);
+console.log(`file: ${rows.toLocaleString('en')} quaternion rows, ${fileMB.toFixed(1)} MB of CSV -> matrices CSV at ${opts.digits === 'full' ? 'full digits' : `${opts.digits} digits`}, ${runs} runs; load average ${os.loadavg().map((x) => x.toFixed(2)).join(', ')} on ${os.cpus().length} cores`);
 for (const r of results) {
-  console.log(`  file on the input -> download link ${(r.wall / 1000).toFixed(2)} s (worker ${r.worker.toFixed(2)} s); renderer RSS ${r.beforeMB.toFixed(0)} MB before, peak ${r.peakMB.toFixed(0)} MB (+${(r.peakMB - r.beforeMB).toFixed(0)} MB); browser process +${r.browserGrowthMB.toFixed(0)} MB`);
+  console.log(`  file on the input -> download link ${(r.wall / 1000).toFixed(2)} s (worker ${r.worker.toFixed(2)} s; renderer CPU ${r.cpu.toFixed(2)} s); renderer RSS ${r.beforeMB.toFixed(0)} MB before, peak ${r.peakMB.toFixed(0)} MB (+${(r.peakMB - r.beforeMB).toFixed(0)} MB); browser process +${r.browserGrowthMB.toFixed(0)} MB`);
 }
-console.log(`time, median: ${(median(results.map((r) => r.wall)) / 1000).toFixed(2)} s (target <= 3 s)`);
+console.log(`time, median: ${(median(results.map((r) => r.wall)) / 1000).toFixed(2)} s (target <= 3 s); renderer CPU time, median: ${median(results.map((r) => r.cpu)).toFixed(2)} s (what a quiet machine's time is bounded by, with one worker)`);
 console.log(`renderer growth (page + worker), median: ${median(results.map((r) => r.peakMB - r.beforeMB)).toFixed(0)} MB; peak renderer RSS ${median(results.map((r) => r.peakMB)).toFixed(0)} MB (target: worker <= 200 MB)`);
 console.log(results[0].status);

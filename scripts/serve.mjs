@@ -38,9 +38,10 @@ export function pagePolicy(html) {
 /**
  * The file converter's worker (dist/page/file-worker.js) runs under its own
  * policy, the one its response carries: nothing to fetch, connect or
- * import; WebAssembly allowed (it instantiates the page's compiled module).
+ * import; WebAssembly allowed (it instantiates the page's compiled module);
+ * a second worker of the same file (a large file is converted in two halves).
  */
-export const WORKER_POLICY = "default-src 'none'; script-src 'wasm-unsafe-eval'";
+export const WORKER_POLICY = "default-src 'none'; script-src 'wasm-unsafe-eval'; worker-src 'self'";
 
 export function startServer({ port = 8000, host = '127.0.0.1' } = {}) {
   const server = http.createServer(async (req, res) => {

@@ -1,10 +1,11 @@
 // The page's "Convert a file" area with real files on its file input (made
 // here: CSV with a header and time stamps, .npy from a small writer, JSON),
 // converted by the worker and downloaded; every row of the download checked
-// against the single-value Rotation API. A 10^5-row file: the progress bar
+// against the single-value Rotation API. A 3 x 10^5-row file: the progress bar
 // moves and the calculator answers a keystroke while the worker runs; cancel
-// mid-way; a bad row far in, in both modes; empty and binary files. The worker
-// is not fetched until the area opens.
+// mid-way; a bad row far in, in both modes; a file large enough for two
+// workers, with bad rows in each half; empty and binary files. The worker is
+// not fetched until the area opens.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, readFileSync } from 'node:fs';
@@ -148,9 +149,9 @@ test('JSON objects in and out, with a coordinate-convention change and 6 digits'
   await context.close();
 });
 
-test('10^5 rows: the progress bar moves and a keystroke in a panel is answered while the worker runs; cancel mid-way', async () => {
+test('3 x 10^5 rows (two workers, each a half): the progress bar moves and a keystroke in a panel is answered while the worker runs; cancel mid-way', async () => {
   const { context, page } = await open();
-  const n = 100000;
+  const n = 300000; // 27 MB: long enough to type into a panel meanwhile, and split in two halves
   const qs = quats(n, 11);
   const text = `t,qw,qx,qy,qz\n${qs.map((v, i) => `${i},${v.join(',')}`).join('\n')}\n`;
   for (const kind of ['quat', 'rotvec', 'euler']) await page.locator(`input[name="file-out-kind"][value="${kind}"]`).check();
@@ -176,11 +177,11 @@ test('10^5 rows: the progress bar moves and a keystroke in a panel is answered w
   const values = await page.evaluate(() => { clearInterval(window.__timer); return window.__progress; });
   const between = [...new Set(values.filter((v) => v > 0 && v < 1))];
   assert.ok(between.length >= 2, `the bar showed ${between.length} values between 0 and 1`);
-  assert.match(await page.textContent('#file-status'), /^Converted 100,000 rows/);
-  assert.match(await page.textContent('#file-rate'), /^100,000 rows in \d+\.\d\d s, [\d,]+ rows\/s$/);
+  assert.match(await page.textContent('#file-status'), /^Converted 300,000 rows/);
+  assert.match(await page.textContent('#file-rate'), /^300,000 rows in \d+\.\d\d s, [\d,]+ rows\/s$/);
   const lines = (await download(page)).bytes.toString('utf8').trim().split('\n');
   assert.equal(lines.length, n + 1);
-  for (const i of [0, 8191, 8192, 54321, n - 1]) {
+  for (const i of [0, 8191, 8192, 54321, n / 2 - 1, n / 2, n / 2 + 1, 234567, n - 1]) {
     const cells = lines[i + 1].split(',').map(Number);
     const r = Rotation.fromQuaternion(qs[i]);
     assert.deepEqual(cells, [i, ...r.toQuaternion(), ...r.toMatrix().flat(), ...r.toRotationVector(), ...r.toEuler('ZYX').angles], `row ${i}`);
@@ -222,6 +223,73 @@ test('a bad row at line 50 000: stop names it; skip bad rows lists it and conver
   assert.equal(lines.length, n); // the header and n - 1 rows
   assert.equal(lines[49999].split(',')[0], '49999', 'the row after the bad one follows the one before it');
   assert.doesNotMatch(lines.join('\n'), /NaN/);
+  await context.close();
+});
+
+test('a file of 10 MB, converted in two halves at once: bad rows in each half keep their line numbers, and the rows their order', async () => {
+  const { context, page, requests } = await open();
+  const n = 120000;
+  const qs = quats(n, 5);
+  const rows = qs.map((v, i) => `${i},${v.join(',')}`);
+  const lineOf = (k) => k + 2; // the header is line 1
+  rows[30000] = '30000,0,0,0,0'; // line 30 002, in the first half
+  const textBoth = `t,qw,qx,qy,qz\n${rows.join('\n')}\n`;
+  rows[30000] = `30000,${qs[30000].join(',')}`;
+  rows[100000] = '100000,1,zero,0,0'; // line 100 002, in the second half
+  const textSecond = `t,qw,qx,qy,qz\n${rows.join('\n')}\n`;
+  rows[30000] = '30000,0,0,0,0';
+  const textBothAgain = `t,qw,qx,qy,qz\n${rows.join('\n')}\n`;
+  assert.ok(textBoth.length > 9e6 && textBoth.length < 11e6, 'above the two-worker size');
+
+  // Stop at the first bad row: the second half's, numbered as a line of the whole file.
+  await convert(page, 'second.csv', Buffer.from(textSecond), 'text/csv');
+  assert.equal(await page.textContent('#file-error'), `second.csv: line ${lineOf(100000)}: column "qx" is not a finite number: "zero": "100000,1,zero,0,0"`);
+  assert.equal(requests.filter((u) => /file-worker\.js$/.test(u)).length, 2, 'the second half had a worker of its own');
+  // With a bad row in each half, the first half's is the first.
+  await convert(page, 'both.csv', Buffer.from(textBoth), 'text/csv');
+  assert.equal(await page.textContent('#file-error'), `both.csv: line ${lineOf(30000)}: q has zero length and names no rotation: [0, 0, 0, 0]: "30000,0,0,0,0"`);
+
+  await page.locator('#file-skip').check();
+  await convert(page, 'both2.csv', Buffer.from(textBothAgain), 'text/csv');
+  assert.match(await page.textContent('#file-status'), /^Converted 119,998 rows \(.*\)\. 2 bad rows were skipped\.$/);
+  assert.deepEqual(await page.locator('#file-bad li').allTextContents(), [
+    `line ${lineOf(30000)} skipped: q has zero length and names no rotation: [0, 0, 0, 0]: 30000,0,0,0,0`,
+    `line ${lineOf(100000)} skipped: column "qx" is not a finite number: "zero": 100000,1,zero,0,0`,
+  ]);
+  const lines = (await download(page)).bytes.toString('utf8').trim().split('\n');
+  assert.equal(lines.length, n - 1); // the header and n - 2 rows
+  const times = lines.slice(1).map((l) => Number(l.split(',')[0]));
+  assert.deepEqual(times.filter((t, k) => t !== k + (k >= 30000) + (k >= 99999)), [], 'every row once, in order');
+  for (const k of [0, 29999, 30001, 59999, 60000, 60001, 99999, 100001, n - 1]) {
+    const line = lines.find((l) => l.startsWith(`${k},`)).split(',').map(Number);
+    assert.deepEqual(line, [k, ...Rotation.fromQuaternion(qs[k]).toMatrix().flat()], `row ${k}`);
+  }
+  await context.close();
+});
+
+test('where the worker\'s policy forbids a second worker, the first converts both halves: the same rows, the same line numbers', async () => {
+  const { context, page, requests } = await open();
+  // The worker's response with a policy that has no worker-src (as a host might send it).
+  await context.route('**/file-worker.js', async (route) => {
+    const response = await route.fetch();
+    await route.fulfill({ response, headers: { ...response.headers(), 'content-security-policy': "default-src 'none'; script-src 'wasm-unsafe-eval'" } });
+  });
+  const n = 120000;
+  const qs = quats(n, 6);
+  const rows = qs.map((v, i) => `${i},${v.join(',')}`);
+  rows[100000] = '100000,1,zero,0,0'; // line 100 002, in the second half
+  const text = `t,qw,qx,qy,qz\n${rows.join('\n')}\n`;
+  await page.locator('#file-skip').check();
+  await convert(page, 'one.csv', Buffer.from(text), 'text/csv');
+  assert.equal(await page.textContent('#file-error'), '');
+  assert.deepEqual(await page.locator('#file-bad li').allTextContents(), ['line 100002 skipped: column "qx" is not a finite number: "zero": 100000,1,zero,0,0']);
+  const lines = (await download(page)).bytes.toString('utf8').trim().split('\n');
+  assert.equal(lines.length, n);
+  for (const k of [0, 59999, 60000, 99999, 100001, n - 1]) {
+    const line = lines.find((l) => l.startsWith(`${k},`)).split(',').map(Number);
+    assert.deepEqual(line, [k, ...Rotation.fromQuaternion(qs[k]).toMatrix().flat()], `row ${k}`);
+  }
+  assert.equal(requests.filter((u) => /file-worker\.js$/.test(u)).length, 1, 'no second worker was fetched');
   await context.close();
 });
 

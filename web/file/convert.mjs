@@ -26,7 +26,7 @@ export class FileError extends Error {
   }
 }
 
-export const CHUNK_ROWS = 8192; // rows per RotationArray call (as the CLI's stdin mode)
+export const CHUNK_ROWS = 2048; // rows per RotationArray call (8192 left 16 MB more heap in Node for no speed)
 export const MAX_REPORTED = 100; // bad rows listed in skip-bad mode; all are counted
 const MAX_LINE = 1 << 20; // characters: a line or JSON element longer than this is no row
 const MAX_SHOWN = 200; // characters of a bad row's text kept for its report
@@ -193,7 +193,7 @@ function checkOptions(o) {
   const p = output.precision ?? 0;
   if (!(p === 0 || p === 'full' || p === null || (Number.isInteger(p) && p >= 1 && p <= 17))) throw new FileError(`precision must be 1 to 17 significant digits or full, got ${quoted(String(p))}`);
   output.precision = p || 'full';
-  return { input, output, frames: o.frames ?? null, skipBad: Boolean(o.skipBad) };
+  return { input, output, frames: o.frames ?? null, skipBad: Boolean(o.skipBad), continued: Boolean(o.continued) };
 }
 
 /** The output's column groups, each { kind, names, key (JSON), nested? }. */
@@ -239,7 +239,9 @@ const csvCell = (text) => (/[",\n\r]/.test(text) ? `"${text.replace(/"/g, '""')}
  * end(): their memory is reused, so copy them or hand them on at once); end() returns the last pieces and
  * `head` (bytes that go before all the others: the .npy header, known only
  * at the end). Throws FileError on a bad file, a bad option or (without
- * skipBad) the first bad row.
+ * skipBad) the first bad row. With { continued: true } the bytes are the
+ * rest of a file whose first part is converted elsewhere, after a copy of
+ * its header line: the header sets the layout and is not written again.
  */
 export function createConverter(lib, options = {}) {
   const { Rotation, RotationArray } = lib;
@@ -325,7 +327,7 @@ export function createConverter(lib, options = {}) {
     stats.outputColumns = outNames;
     preview.before.columns = names ? names.map(String) : Array.from({ length: count }, (_, c) => `column ${c + 1}`);
     preview.after.columns = outNames;
-    if (output.format === 'csv' && names) parts.push(encoder.encode(`${outNames.map(csvCell).join(',')}\n`));
+    if (output.format === 'csv' && names && !opt.continued) parts.push(encoder.encode(`${outNames.map(csvCell).join(',')}\n`));
     return p;
   }
 
@@ -752,6 +754,10 @@ export function createConverter(lib, options = {}) {
       row(cells, nums, line, trimmed);
     };
     return {
+      /** Lines read so far. */
+      get lines() {
+        return line;
+      },
       write(bytes, last) {
         let chunk;
         try {
@@ -1047,6 +1053,10 @@ export function createConverter(lib, options = {}) {
   return {
     stats,
     preview,
+    /** Lines of text read so far (text files; 0 for others). */
+    get lines() {
+      return reader?.lines ?? 0;
+    },
     /** Bytes of the file, in order; returns output pieces. */
     write: (bytes) => take(bytes, false),
     /**

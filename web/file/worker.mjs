@@ -4,25 +4,35 @@
 // stays bounded by the chunks, not the file: output is handed to Blobs
 // (held by the browser, not this heap) every few megabytes.
 //
+// A large CSV file with a header line, written as CSV, is converted in two
+// halves at once: this worker takes the rows up to a line break near the
+// middle, a second worker (this same script, started from here) the rest
+// after a copy of the header line. The halves' Blobs are joined in order,
+// so the result is the same bytes as from one pass; the second half's line
+// numbers are counted on from the first's.
+//
 // Messages in: { type: 'start', module (WebAssembly.Module), file (File), options }.
 // Out: { type: 'progress', bytes, rows, skipped, ms }, { type: 'preview', preview, stats },
 // { type: 'done', blob, stats, preview, ms } or { type: 'error', message }.
-// Cancel: the page terminates the worker.
+// Between the two workers: { type: 'part', module, file (the second half), header, options };
+// back { type: 'part-progress', bytes, rows, skipped }, { type: 'part-done', blob, stats }
+// or { type: 'part-error', message, file }.
+// Cancel: the page terminates the worker (and with it the second one).
 import { init } from '../../src/js/index.mjs';
 import { provideModule } from './worker-wasm.mjs';
-import { createConverter, FileError } from './convert.mjs';
+import { createConverter, FileError, MAX_REPORTED } from './convert.mjs';
 
 const BLOB_BYTES = 4 << 20; // output gathered into one Blob part per 4 MiB
 const PROGRESS_MS = 100;
+const SPLIT_BYTES = 8 << 20; // CSV files from this size are converted in two halves at once
 
-async function convert({ module, file, options }) {
-  provideModule(module);
-  const lib = await init();
-  const started = performance.now();
-  const conv = createConverter(lib, options);
+/**
+ * Converts the bytes of `source` (a Blob) with conv, after `prelude` bytes:
+ * { head, blobs, bytes }. onChunk(bytes so far) after each piece.
+ */
+async function run(conv, source, { prelude = null, onChunk = () => {} } = {}) {
   // The converter's pieces are copied (its memory is reused) and gathered
-  // into one Blob part per few megabytes: the Blob holds them outside this
-  // heap, so the worker holds a few megabytes however large the output.
+  // into one Blob part per few megabytes.
   const blobs = [];
   let gathered = [];
   let gatheredBytes = 0;
@@ -37,37 +47,163 @@ async function convert({ module, file, options }) {
       gatheredBytes = 0;
     }
   };
-  const reader = file.stream().getReader();
+  if (prelude) keep(conv.write(prelude));
+  const reader = source.stream().getReader();
   let bytes = 0;
-  let lastProgress = started;
-  let previewSent = false;
   for (;;) {
     const { done, value } = await reader.read();
     if (done) break;
     bytes += value.length;
     keep(conv.write(value));
+    onChunk(bytes);
+  }
+  const { parts, head } = conv.end();
+  keep(parts);
+  blobs.push(new Blob(gathered));
+  return { head, blobs, bytes };
+}
+
+/**
+ * Where to cut the file for two workers, or null to convert it in one: the
+ * file is large, written as CSV, and its first line is the header (read by a
+ * trial converter on the first 64 KiB, which also says it is text); the cut
+ * follows the first line break from the middle on.
+ */
+async function splitPoint(lib, file, options) {
+  if (file.size < SPLIT_BYTES || (options?.output?.format ?? 'csv') !== 'csv') return null;
+  const start = new Uint8Array(await file.slice(0, 65536).arrayBuffer());
+  const nl = start.indexOf(10);
+  if (nl < 0 || start[0] <= 32 || start[0] === 35 || start[0] === 37 || start[0] === 0xef) return null; // blank, comment, byte-order mark
+  try {
+    const trial = createConverter(lib, options);
+    trial.write(start);
+    if (trial.stats.format !== 'text' || !trial.stats.header) return null;
+  } catch {
+    return null; // the one-worker pass reports it
+  }
+  const middle = Math.floor(file.size / 2);
+  const around = new Uint8Array(await file.slice(middle, middle + (1 << 20)).arrayBuffer());
+  const k = around.indexOf(10);
+  if (k < 0 || middle + k + 1 >= file.size) return null;
+  return { cut: middle + k + 1, header: start.slice(0, nl + 1) };
+}
+
+/**
+ * The second half in a second worker: { worker, bytes, rows, skipped,
+ * result (a promise of its last message) }, or null when no worker can start.
+ */
+function startPart(module, file, header, options) {
+  let worker;
+  try {
+    worker = new Worker(self.location.href);
+  } catch {
+    return null;
+  }
+  const part = { worker, bytes: 0, rows: 0, skipped: 0, result: null };
+  part.result = new Promise((resolve) => {
+    worker.onmessage = (event) => {
+      const m = event.data;
+      if (m.type === 'part-progress') Object.assign(part, { bytes: m.bytes, rows: m.rows, skipped: m.skipped });
+      else resolve(m);
+    };
+    worker.onerror = (event) => {
+      event.preventDefault?.();
+      resolve({ type: 'part-failed' }); // it did not load (a policy without worker-src 'self') or broke
+    };
+  });
+  worker.postMessage({ type: 'part', module, file, header, options });
+  return part;
+}
+
+async function convert({ module, file, options }) {
+  provideModule(module);
+  const lib = await init();
+  const started = performance.now();
+  const split = await splitPoint(lib, file, options);
+  const part = split ? startPart(module, file.slice(split.cut), split.header, options) : null;
+  if (split && !part) split.cut = file.size; // no second worker: all of it here
+  const conv = createConverter(lib, options);
+  let lastProgress = started;
+  let previewSent = false;
+  const onChunk = (bytes) => {
     if (!previewSent && conv.preview.after.rows.length > 0) {
       postMessage({ type: 'preview', preview: conv.preview, stats: conv.stats });
       previewSent = true;
     }
     const now = performance.now();
     if (now - lastProgress >= PROGRESS_MS) {
-      postMessage({ type: 'progress', bytes, rows: conv.stats.rows, skipped: conv.stats.skipped, ms: now - started });
+      postMessage({
+        type: 'progress',
+        bytes: bytes + (part?.bytes ?? 0),
+        rows: conv.stats.rows + (part?.rows ?? 0),
+        skipped: conv.stats.skipped + (part?.skipped ?? 0),
+        ms: now - started,
+      });
       lastProgress = now;
     }
+  };
+  let mine;
+  try {
+    mine = await run(conv, split ? file.slice(0, split.cut) : file, { onChunk });
+  } catch (e) {
+    part?.worker.terminate();
+    throw e;
   }
-  const { parts, head } = conv.end();
-  keep(parts);
-  blobs.push(new Blob(gathered));
+  const stats = conv.stats;
+  const blobs = [mine.head, ...mine.blobs];
+  if (part) {
+    let theirs = await part.result;
+    part.worker.terminate();
+    if (theirs.type === 'part-failed') { // the second half here, after the first
+      try {
+        theirs = await convertRest(lib, file.slice(split.cut), split.header, options);
+      } catch (e) {
+        if (!(e instanceof FileError)) throw e;
+        theirs = { type: 'part-error', message: e.message, file: true };
+      }
+    }
+    // The second half's line 1 is the copy of the header; its line n is the file's line n - 1 + (lines of the first half).
+    const offset = conv.lines - 1;
+    const renumber = (text) => text
+      .replace(/^line (\d+)/, (_, n) => `line ${Number(n) + offset}`)
+      .replace(/after line (\d+) \(byte (\d+)/, (_, n, b) => `after line ${Number(n) + offset} (byte ${Number(b) + split.cut - split.header.length}`);
+    if (theirs.type === 'part-error') throw theirs.file ? new FileError(renumber(theirs.message)) : new Error(theirs.message);
+    stats.rows += theirs.stats.rows;
+    stats.skipped += theirs.stats.skipped;
+    for (const b of theirs.stats.bad) if (stats.bad.length < MAX_REPORTED) stats.bad.push({ ...b, where: renumber(b.where) });
+    blobs.push(theirs.blob);
+  }
   const [type] = conv.type;
-  const blob = new Blob([head, ...blobs], { type });
-  postMessage({ type: 'done', blob, stats: conv.stats, preview: conv.preview, ms: performance.now() - started, bytes });
+  const blob = new Blob(blobs, { type });
+  postMessage({ type: 'done', blob, stats, preview: conv.preview, ms: performance.now() - started, bytes: file.size });
 }
+
+/** The second half (after a copy of the header line): { type: 'part-done', blob, stats }; onProgress(message) now and then. */
+async function convertRest(lib, file, header, options, onProgress = () => {}) {
+  const conv = createConverter(lib, { ...options, continued: true });
+  let lastProgress = performance.now();
+  const onChunk = (bytes) => {
+    const now = performance.now();
+    if (now - lastProgress >= PROGRESS_MS) {
+      onProgress({ type: 'part-progress', bytes, rows: conv.stats.rows, skipped: conv.stats.skipped });
+      lastProgress = now;
+    }
+  };
+  const { head, blobs } = await run(conv, file, { prelude: header, onChunk });
+  return { type: 'part-done', blob: new Blob([head, ...blobs]), stats: conv.stats };
+}
+
+/** The second worker's work. */
+async function convertPart({ module, file, header, options }) {
+  provideModule(module);
+  const lib = await init();
+  postMessage(await convertRest(lib, file, header, options, postMessage));
+}
+
+const failure = (e) => ({ message: e instanceof FileError ? e.message : `the conversion failed: ${e?.message ?? e}`, file: e instanceof FileError });
 
 self.onmessage = (event) => {
   const message = event.data;
-  if (message?.type !== 'start') return;
-  convert(message).catch((e) => {
-    postMessage({ type: 'error', message: e instanceof FileError ? e.message : `the conversion failed: ${e?.message ?? e}`, file: e instanceof FileError });
-  });
+  if (message?.type === 'start') convert(message).catch((e) => postMessage({ type: 'error', ...failure(e) }));
+  else if (message?.type === 'part') convertPart(message).catch((e) => postMessage({ type: 'part-error', ...failure(e) }));
 };
