@@ -24,6 +24,7 @@ import { createConverter, FileError, MAX_REPORTED } from './convert.mjs';
 
 const BLOB_BYTES = 4 << 20; // output gathered into one Blob part per 4 MiB
 const PROGRESS_MS = 100;
+const PIECE_BYTES = 1 << 16;
 const SPLIT_BYTES = 8 << 20; // CSV files from this size are converted in two halves at once
 
 /**
@@ -54,7 +55,10 @@ async function run(conv, source, { prelude = null, onChunk = () => {} } = {}) {
     const { done, value } = await reader.read();
     if (done) break;
     bytes += value.length;
-    keep(conv.write(value));
+    // In pieces of 64 KiB: the text decoded from each is a string V8 can
+    // collect young (the stream's chunks may be megabytes, whose strings
+    // would go to the old generation and stay until a full collection).
+    for (let at = 0; at < value.length; at += PIECE_BYTES) keep(conv.write(value.subarray(at, at + PIECE_BYTES)));
     onChunk(bytes);
   }
   const { parts, head } = conv.end();
