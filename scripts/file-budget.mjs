@@ -145,6 +145,6 @@ console.log(`file: ${rows.toLocaleString('en')} quaternion rows, ${fileMB.toFixe
 for (const r of results) {
   console.log(`  file on the input -> download link ${(r.wall / 1000).toFixed(2)} s (worker ${r.worker.toFixed(2)} s; renderer CPU ${r.cpu.toFixed(2)} s); renderer RSS ${r.beforeMB.toFixed(0)} MB before, peak ${r.peakMB.toFixed(0)} MB (+${(r.peakMB - r.beforeMB).toFixed(0)} MB); browser process +${r.browserGrowthMB.toFixed(0)} MB`);
 }
-console.log(`time, median: ${(median(results.map((r) => r.wall)) / 1000).toFixed(2)} s (target <= 3 s); renderer CPU time, median: ${median(results.map((r) => r.cpu)).toFixed(2)} s (what a quiet machine's time is bounded by, with one worker)`);
+console.log(`time, median: ${(median(results.map((r) => r.wall)) / 1000).toFixed(2)} s (target <= 3 s); renderer CPU time, median: ${median(results.map((r) => r.cpu)).toFixed(2)} s (the page and its workers together; the time above also counts waiting for a core)`);
 console.log(`renderer growth (page + worker), median: ${median(results.map((r) => r.peakMB - r.beforeMB)).toFixed(0)} MB; peak renderer RSS ${median(results.map((r) => r.peakMB)).toFixed(0)} MB (target: worker <= 200 MB)`);
 console.log(results[0].status);
