@@ -39,9 +39,10 @@ export function pagePolicy(html) {
  * The page's workers (dist/page/file-worker.js, extras-worker.js) run under
  * their own policy, the one their response carries: nothing to fetch,
  * connect or import; WebAssembly allowed (the file converter instantiates
- * the page's compiled module, the extras the package's own).
+ * the page's compiled module, the extras the package's own); a second
+ * worker of the same file (a large file is converted in two halves).
  */
-export const WORKER_POLICY = "default-src 'none'; script-src 'wasm-unsafe-eval'";
+export const WORKER_POLICY = "default-src 'none'; script-src 'wasm-unsafe-eval'; worker-src 'self'";
 
 export function startServer({ port = 8000, host = '127.0.0.1' } = {}) {
   const server = http.createServer(async (req, res) => {

@@ -15,6 +15,7 @@
 // not part of the rotation pass through unchanged, in place: the output
 // columns stand where the first rotation column stood.
 import { formatNumber } from '../../src/js/format.mjs';
+import { NUMBER_BYTES, readNumber, writeNumber } from './digits.mjs';
 
 /** A problem with the file or the options: its message is for people. */
 export class FileError extends Error {
@@ -25,7 +26,7 @@ export class FileError extends Error {
   }
 }
 
-export const CHUNK_ROWS = 8192; // rows per RotationArray call (as the CLI's stdin mode)
+export const CHUNK_ROWS = 2048; // rows per RotationArray call (8192 left 16 MB more heap in Node for no speed)
 export const MAX_REPORTED = 100; // bad rows listed in skip-bad mode; all are counted
 const MAX_LINE = 1 << 20; // characters: a line or JSON element longer than this is no row
 const MAX_SHOWN = 200; // characters of a bad row's text kept for its report
@@ -192,7 +193,7 @@ function checkOptions(o) {
   const p = output.precision ?? 0;
   if (!(p === 0 || p === 'full' || p === null || (Number.isInteger(p) && p >= 1 && p <= 17))) throw new FileError(`precision must be 1 to 17 significant digits or full, got ${quoted(String(p))}`);
   output.precision = p || 'full';
-  return { input, output, frames: o.frames ?? null, skipBad: Boolean(o.skipBad) };
+  return { input, output, frames: o.frames ?? null, skipBad: Boolean(o.skipBad), continued: Boolean(o.continued) };
 }
 
 /** The output's column groups, each { kind, names, key (JSON), nested? }. */
@@ -214,12 +215,12 @@ function outputGroups(output) {
 }
 
 /** The numbers of one output group for a chunk of rotations (flat). */
-function exportGroup(g, rs, output) {
+function exportGroup(g, rs, output, out) {
   switch (g.kind) {
-    case 'quat': return rs.toQuaternions({ scalarFirst: output.scalarFirst });
-    case 'matrix': return rs.toMatrices();
-    case 'rotvec': return rs.toRotationVectors({ degrees: output.degrees });
-    default: return rs.toEuler(output.seq, { degrees: output.degrees });
+    case 'quat': return rs.toQuaternions({ scalarFirst: output.scalarFirst }, out);
+    case 'matrix': return rs.toMatrices(out);
+    case 'rotvec': return rs.toRotationVectors({ degrees: output.degrees }, out);
+    default: return rs.toEuler(output.seq, { degrees: output.degrees }, out);
   }
 }
 
@@ -234,10 +235,13 @@ const csvCell = (text) => (/[",\n\r]/.test(text) ? `"${text.replace(/"/g, '""')}
 
 /**
  * A streaming converter. write(bytes) takes the file's bytes in any pieces
- * and returns output pieces (Uint8Array); end() returns the last pieces and
+ * and returns output pieces (Uint8Array, valid until the next write() or
+ * end(): their memory is reused, so copy them or hand them on at once); end() returns the last pieces and
  * `head` (bytes that go before all the others: the .npy header, known only
  * at the end). Throws FileError on a bad file, a bad option or (without
- * skipBad) the first bad row.
+ * skipBad) the first bad row. With { continued: true } the bytes are the
+ * rest of a file whose first part is converted elsewhere, after a copy of
+ * its header line: the header sets the layout and is not written again.
  */
 export function createConverter(lib, options = {}) {
   const { Rotation, RotationArray } = lib;
@@ -323,7 +327,7 @@ export function createConverter(lib, options = {}) {
     stats.outputColumns = outNames;
     preview.before.columns = names ? names.map(String) : Array.from({ length: count }, (_, c) => `column ${c + 1}`);
     preview.after.columns = outNames;
-    if (output.format === 'csv' && names) parts.push(encoder.encode(`${outNames.map(csvCell).join(',')}\n`));
+    if (output.format === 'csv' && names && !opt.continued) parts.push(encoder.encode(`${outNames.map(csvCell).join(',')}\n`));
     return p;
   }
 
@@ -480,11 +484,21 @@ export function createConverter(lib, options = {}) {
       if (rowsNow.length === 0) return;
       if (!rs) rs = build(fill(rowsNow));
     }
-    if (opt.frames) rs = rs.changeBasis(opt.frames.from, opt.frames.to);
-    const columns = groups.map((g) => exportGroup(g, rs, output));
-    stats.rows += rowsNow.length;
+    if (opt.frames) {
+      const changed = rs.changeBasis(opt.frames.from, opt.frames.to);
+      rs.free();
+      rs = changed;
+    }
+    // Into arrays kept from chunk to chunk, and the WASM memory given back at
+    // once: a million rows leave no garbage of this size behind.
+    const n = rowsNow.length;
+    if (!exported) exported = groups.map((g) => new Float64Array(g.width * CHUNK_ROWS));
+    const columns = groups.map((g, k) => exportGroup(g, rs, output, exported[k].subarray(0, g.width * n)));
+    rs.free();
+    stats.rows += n;
     emitRows(rowsNow, columns);
   }
+  let exported = null;
 
   // ---- writing
 
@@ -546,13 +560,21 @@ export function createConverter(lib, options = {}) {
       // CSV: straight into bytes (numbers are ASCII): no strings joined per
       // line and no text to encode, which were half the time of a large file.
       const passCells = stats.delimiter === ',';
-      let buf = new Uint8Array(n * (outWidth * 20 + 2 * count) + 64);
-      let pos = 0;
+      // One buffer kept from chunk to chunk: the pieces are valid until the next write().
+      const start = csvUsed;
+      if (!csvBuffer || csvBuffer.length < start + n * (outWidth * 20 + 2 * count) + 64) {
+        const grown = new Uint8Array(Math.max(2 * (csvBuffer?.length ?? 0), start + n * (outWidth * 24 + 2 * count) + 64));
+        if (csvBuffer) grown.set(csvBuffer.subarray(0, start));
+        csvBuffer = grown;
+      }
+      let buf = csvBuffer;
+      let pos = start;
       const ensure = (extra) => {
         if (pos + extra <= buf.length) return;
         const grown = new Uint8Array(Math.max(2 * buf.length, pos + extra));
         grown.set(buf.subarray(0, pos));
         buf = grown;
+        csvBuffer = grown;
       };
       const write = (text) => { // UTF-8; the ASCII part byte by byte
         ensure(3 * text.length + 1);
@@ -566,6 +588,7 @@ export function createConverter(lib, options = {}) {
         }
       };
       const isRotation = plan.isRotation;
+      const precision = output.precision;
       for (let i = 0; i < n; ++i) {
         if (preview.after.rows.length < PREVIEW_ROWS) {
           const out = cellsOf(i);
@@ -580,10 +603,9 @@ export function createConverter(lib, options = {}) {
             for (let g = 0; g < groups.length; ++g) {
               const col = columns[g];
               for (let k = i * groups[g].width, end = k + groups[g].width; k < end; ++k) {
-                const t = fmt(col[k]);
-                ensure(t.length + 2);
+                ensure(NUMBER_BYTES + 1);
                 if (sep) buf[pos++] = 44;
-                for (let j = 0; j < t.length; ++j) buf[pos++] = t.charCodeAt(j);
+                pos = writeNumber(col[k], precision, buf, pos);
                 sep = true;
               }
             }
@@ -600,7 +622,8 @@ export function createConverter(lib, options = {}) {
         ensure(1);
         buf[pos++] = 10;
       }
-      parts.push(buf.subarray(0, pos));
+      parts.push(buf.subarray(start, pos));
+      csvUsed = pos;
       return;
     }
     for (let i = 0; i < n; ++i) {
@@ -664,6 +687,45 @@ export function createConverter(lib, options = {}) {
       return out;
     };
     const unquote = (x) => { const t = x.trim(); return /^".*"$/s.test(t) ? t.slice(1, -1).replace(/""/g, '"') : t; };
+    // A plain CSV line (no quotes) read without splitting it: the rotation's
+    // numbers straight into the chunk (readNumber), the other cells cut out
+    // as they are. Anything else (a cell that is not a plain decimal, a count
+    // that differs) returns false, and the line is read the general way,
+    // which words its problem.
+    let slotOf = null; // column -> place in the rotation, or -1
+    const quickRow = (t) => {
+      if (t.indexOf('"') >= 0) return false;
+      const count = plan.count;
+      const w = plan.width;
+      if (!slotOf) {
+        slotOf = new Int32Array(count).fill(-1);
+        plan.columns.forEach((c, k) => { slotOf[c] = k; });
+      }
+      if (!flatValues) flatValues = new Float64Array(w * CHUNK_ROWS);
+      const base = flatRows * w;
+      const cells = new Array(count);
+      let from = 0;
+      for (let c = 0; c < count; ++c) {
+        let to = t.indexOf(',', from);
+        if (to < 0) {
+          if (c !== count - 1) return false;
+          to = t.length;
+        } else if (c === count - 1) return false;
+        const slot = slotOf[c];
+        if (slot >= 0) {
+          const x = readNumber(t, from, to);
+          if (x !== x) return false;
+          flatValues[base + slot] = x;
+        } else {
+          cells[c] = t.slice(from, to);
+        }
+        from = to + 1;
+      }
+      pending.push({ cells, nums: null, slot: flatRows, at: line, text: t, raw: undefined });
+      flatRows += 1;
+      if (pending.length >= CHUNK_ROWS) flush();
+      return true;
+    };
     const take = (raw) => {
       line += 1;
       const t = raw.endsWith('\r') ? raw.slice(0, -1) : raw;
@@ -683,14 +745,19 @@ export function createConverter(lib, options = {}) {
         }
         plan = makePlan(null, cells.length);
       }
+      if (delimiter === ',' && t === trimmed && output.format !== 'npy' && preview.before.rows.length >= PREVIEW_ROWS && quickRow(t)) return;
       const cells = split(t);
       const nums = new Array(cells.length);
       for (let c = 0; c < cells.length; ++c) {
         if (plan.isRotation.has(c) || output.format === 'npy') nums[c] = numberOf(cells[c]);
       }
-      row(cells, null, line, trimmed);
+      row(cells, nums, line, trimmed);
     };
     return {
+      /** Lines read so far. */
+      get lines() {
+        return line;
+      },
       write(bytes, last) {
         let chunk;
         try {
@@ -943,8 +1010,11 @@ export function createConverter(lib, options = {}) {
     return textReader();
   }
 
+  let csvBuffer = null; // the CSV output's bytes, reused by each write()
+  let csvUsed = 0;
   function take(bytes, last) {
     parts = [];
+    csvUsed = 0;
     total += bytes.length;
     if (!reader) {
       const head = new Uint8Array(firstBytes.length + bytes.length);
@@ -983,6 +1053,10 @@ export function createConverter(lib, options = {}) {
   return {
     stats,
     preview,
+    /** Lines of text read so far (text files; 0 for others). */
+    get lines() {
+      return reader?.lines ?? 0;
+    },
     /** Bytes of the file, in order; returns output pieces. */
     write: (bytes) => take(bytes, false),
     /**
@@ -1008,7 +1082,9 @@ export function createConverter(lib, options = {}) {
 export function convertBytes(lib, bytes, options, chunkBytes = 65536) {
   const conv = createConverter(lib, options);
   const pieces = [];
-  for (let at = 0; at < bytes.length; at += chunkBytes) pieces.push(...conv.write(bytes.subarray(at, Math.min(bytes.length, at + chunkBytes))));
+  for (let at = 0; at < bytes.length; at += chunkBytes) {
+    for (const p of conv.write(bytes.subarray(at, Math.min(bytes.length, at + chunkBytes)))) pieces.push(p.slice()); // valid until the next write()
+  }
   const { parts, head } = conv.end();
   pieces.push(...parts);
   const length = head.length + pieces.reduce((s, p) => s + p.length, 0);
