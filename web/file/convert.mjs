@@ -626,26 +626,19 @@ export function createConverter(lib, options = {}) {
       csvUsed = pos;
       return;
     }
+    // JSON (CSV returned above).
     for (let i = 0; i < n; ++i) {
-      if (!json && preview.after.rows.length >= PREVIEW_ROWS) {
-        text += csvLine(i);
-        continue;
-      }
       const out = cellsOf(i);
       if (preview.after.rows.length < PREVIEW_ROWS) preview.after.rows.push(out);
-      if (!json) {
-        text += `${out.join(',')}\n`;
+      let line;
+      if (objects) {
+        const keys = outputKeys();
+        line = `{${out.map((v, k) => `${JSON.stringify(keys[k])}:${v}`).join(',')}}`;
       } else {
-        let line;
-        if (objects) {
-          const keys = outputKeys();
-          line = `{${out.map((v, k) => `${JSON.stringify(keys[k])}:${v}`).join(',')}}`;
-        } else {
-          line = `[${out.join(',')}]`;
-        }
-        text += `${wroteAny ? ',\n' : '[\n'}${line}`;
-        wroteAny = true;
+        line = `[${out.join(',')}]`;
       }
+      text += `${wroteAny ? ',\n' : '[\n'}${line}`;
+      wroteAny = true;
     }
     parts.push(encoder.encode(text));
   }
