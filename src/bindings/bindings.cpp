@@ -18,8 +18,8 @@
 #include "core/keyframes.hpp"
 
 // 1 in the calculator page's build (CMakeLists.txt): it uses neither keyframe
-// interpolation, convert(), Davenport angles nor rotation groups, and without
-// their bindings the linker drops their code.
+// interpolation, convert(), Davenport angles, rotation groups nor vector
+// alignment, and without their bindings the linker drops their code.
 #ifndef ROTCALC_PAGE
 #define ROTCALC_PAGE 0
 #endif
@@ -137,6 +137,7 @@ int mean_accumulate(Address q, Address w, std::size_t n, Address sums) {
   return report(rotcalc::mean_accumulate(in(q), maybe_in(w), n, out(sums)));
 }
 int mean_finish(Address sums, Address q) { return report(rotcalc::mean_finish(in(sums), out(q))); }
+#if !ROTCALC_PAGE  // the page aligns no vectors
 int align_accumulate(Address a, Address b, Address w, std::size_t n, Address sums) {
   return report(rotcalc::align_accumulate(in(a), in(b), maybe_in(w), n, out(sums)));
 }
@@ -145,6 +146,8 @@ void align_residuals(Address a, Address b, Address w, std::size_t n, Address q, 
   rotcalc::align_residuals(in(a), in(b), maybe_in(w), n, in(q), out(sums));
 }
 double align_rmsd(Address sums) { return rotcalc::align_rmsd(in(sums)); }
+double align_rssd(Address sums) { return rotcalc::align_rssd(in(sums)); }
+#endif
 int from_two_vectors(Address f, std::size_t fs, Address t, std::size_t ts, std::size_t n,
                      Address q) {
   return report(rotcalc::from_two_vectors(in(f), fs, in(t), ts, n, out(q)));
@@ -256,11 +259,14 @@ EMSCRIPTEN_BINDINGS(rotcalc) {
   function("mean_sums_size", +[]() { return rotcalc::mean_sums_size; });
   function("mean_accumulate", &mean_accumulate);
   function("mean_finish", &mean_finish);
+#if !ROTCALC_PAGE
   function("align_sums_size", +[]() { return rotcalc::align_sums_size; });
   function("align_accumulate", &align_accumulate);
   function("align_solve", &align_solve);
   function("align_residuals", &align_residuals);
   function("align_rmsd", &align_rmsd);
+  function("align_rssd", &align_rssd);
+#endif
   function("from_two_vectors", &from_two_vectors);
   function("random_quaternions", &random_quaternions);
   function("nearest_rotations", &nearest_rotations);

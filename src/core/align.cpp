@@ -58,12 +58,21 @@ Status rotation_between_vectors(const Vector3& from, const Vector3& to, Quaterni
 }
 
 Status add_pair(AlignmentSums& S, const Vector3& a, const Vector3& b, double w) {
-  if (!std::isfinite(w) || !a.allFinite() || !b.allFinite()) return Status::non_finite;
+  if (std::isnan(w) || !a.allFinite() || !b.allFinite()) return Status::non_finite;
   if (w < 0.0) return Status::bad_argument;
+  const double ma = max_abs(a), mb = max_abs(b);
+  if (std::isinf(w)) {  // the primary pair: only its directions count
+    if (S.has_primary) return Status::bad_argument;
+    if (ma == 0.0 || mb == 0.0) return Status::zero_norm;
+    S.has_primary = true;
+    S.primary_a = unit(a), S.primary_b = unit(b);
+    S.count += 1.0;
+    return Status::ok;
+  }
+  if (S.count == 0.0) S.first_a = a, S.first_b = b;
   S.count += 1.0;
   if (w == 0.0) return Status::ok;
   // Raise a scale only when a larger value arrives, rescaling what is there.
-  const double ma = max_abs(a), mb = max_abs(b);
   double f = 1.0;
   if (w > S.weight_scale) {
     f *= S.weight_scale / w;
@@ -79,8 +88,42 @@ Status add_pair(AlignmentSums& S, const Vector3& a, const Vector3& b, double w) 
   return Status::ok;
 }
 
+namespace {
+// The primary-pair solve (align.hpp): R_p, then the turn phi about a_p that
+// the secondary pairs, summed in Bs, choose. Rounding leaves |(sin, cos)|
+// near 16 eps |M| when every secondary c_i lies along a_p: phi is then
+// noise, and the least-angle R_p is kept.
+void solve_with_primary(const Vector3& ap, const Vector3& bp, const Matrix3* Bs, Alignment& out) {
+  Quaternion qp;
+  rotation_between_vectors(bp, ap, qp);  // unit, non-zero: cannot fail
+  out.rotation = qp;
+  if (!Bs) return;
+  const Matrix3 M = *Bs * matrix_from_quaternion(qp).transpose();  // sum w a c^T
+  const double sin_sum = ap.dot(Vector3(M(2, 1) - M(1, 2), M(0, 2) - M(2, 0), M(1, 0) - M(0, 1)));
+  const double cos_sum = M.trace() - ap.dot(M * ap);
+  const double size = M.norm();
+  if (!(std::hypot(sin_sum, cos_sum) > 16.0 * eps * size)) return;
+  double s, c;
+  sin_cos(0.5 * std::atan2(sin_sum, cos_sum), s, c);
+  Quaternion q;
+  normalize(multiply({c, s * ap.x(), s * ap.y(), s * ap.z()}, qp), q);
+  out.rotation = canonical(q);
+  out.determined = true;
+}
+}  // namespace
+
 Status solve_alignment(const AlignmentSums& S, Alignment& out) {
   out = Alignment{};
+  if (S.has_primary) {
+    const bool secondary = S.weight_sum > 0.0 && S.Bs.cwiseAbs().maxCoeff() > 0.0;
+    solve_with_primary(S.primary_a, S.primary_b, secondary ? &S.Bs : nullptr, out);
+    return Status::ok;
+  }
+  if (S.count == 1.0) {  // the only pair: as a primary one (SciPy 1.15)
+    if (max_abs(S.first_a) == 0.0 || max_abs(S.first_b) == 0.0) return Status::zero_norm;
+    solve_with_primary(unit(S.first_a), unit(S.first_b), nullptr, out);
+    return Status::ok;
+  }
   if (!(S.weight_sum > 0.0) || S.Bs.cwiseAbs().maxCoeff() == 0.0) return Status::zero_norm;
   const Eigen::JacobiSVD<Matrix3> svd(S.Bs, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Matrix3& U = svd.matrixU();
@@ -115,13 +158,18 @@ Status solve_alignment(const AlignmentSums& S, Alignment& out) {
 void add_residual(const AlignmentSums& S, const Quaternion& rotation, const Vector3& a,
                   const Vector3& b, double w, double& residual) {
   const double s = std::max(S.a_scale, S.b_scale);
-  if (!(w > 0.0) || !(s > 0.0)) return;
+  if (!(w > 0.0) || std::isinf(w) || !(s > 0.0)) return;  // infinite: aligned
   residual += (w / S.weight_scale) * (a / s - rotate(rotation, b / s)).squaredNorm();
 }
 
 double rmsd(const AlignmentSums& S, double residual) {
   if (!(S.weight_sum > 0.0)) return 0.0;
   return std::max(S.a_scale, S.b_scale) * std::sqrt(residual / S.weight_sum);
+}
+
+double rssd(const AlignmentSums& S, double residual) {
+  if (!(S.weight_sum > 0.0)) return 0.0;
+  return std::max(S.a_scale, S.b_scale) * std::sqrt(S.weight_scale) * std::sqrt(residual);
 }
 
 }  // namespace rotcalc

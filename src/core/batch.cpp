@@ -371,12 +371,19 @@ AlignmentSums load_align(const double* p) {
   AlignmentSums S;
   S.weight_scale = p[0], S.a_scale = p[1], S.b_scale = p[2], S.weight_sum = p[3], S.count = p[4];
   S.Bs = Eigen::Map<const RowMajor3>(p + 5);
+  S.has_primary = p[15] != 0.0;
+  S.primary_a = load3(p + 16), S.primary_b = load3(p + 19);
+  S.first_a = load3(p + 22), S.first_b = load3(p + 25);
   return S;
 }
 
 void store_align(const AlignmentSums& S, double* p) {
   p[0] = S.weight_scale, p[1] = S.a_scale, p[2] = S.b_scale, p[3] = S.weight_sum, p[4] = S.count;
   Eigen::Map<RowMajor3>(p + 5) = S.Bs;
+  p[15] = S.has_primary ? 1.0 : 0.0;
+  const Vector3* v[4] = {&S.primary_a, &S.primary_b, &S.first_a, &S.first_b};
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 3; ++j) p[16 + 3 * k + j] = (*v[k])(j);
 }
 }  // namespace
 
@@ -443,6 +450,7 @@ void align_residuals(const double* a, const double* b, const double* weights, st
 }
 
 double align_rmsd(const double* sums) { return rmsd(load_align(sums), sums[14]); }
+double align_rssd(const double* sums) { return rssd(load_align(sums), sums[14]); }
 
 BatchResult from_two_vectors(const double* from, std::size_t from_stride, const double* to,
                              std::size_t to_stride, std::size_t n, double* q) {

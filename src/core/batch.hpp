@@ -104,21 +104,24 @@ BatchResult mean_accumulate(const double* q, const double* weights, std::size_t 
 BatchResult mean_finish(const double* sums, double* q);
 
 // Vector alignment (align.hpp) over any number of calls. a and b: 3 doubles
-// per pair; weights may be null (all 1). `sums` holds align_sums_size
-// doubles, all 0 to start: [weight_scale, a_scale, b_scale, weight_sum,
-// count, Bs (9, row-major), residual].
-// 1. align_accumulate over all pairs (Status::non_finite / ::bad_argument
-//    at the first bad pair or weight);
+// per pair; weights may be null (all 1), one may be +infinity (the primary
+// pair). `sums` holds align_sums_size doubles, all 0 to start:
+// [weight_scale, a_scale, b_scale, weight_sum, count, Bs (9, row-major),
+// residual, has_primary, primary a, primary b, first a, first b (3 each)].
+// 1. align_accumulate over all pairs (Status::non_finite / ::bad_argument /
+//    ::zero_norm at the first bad pair or weight, as add_pair);
 // 2. align_solve: out = [q (4), determined, has_sensitivity, sensitivity (9,
 //    row-major)], 15 doubles; Status::zero_norm when B = 0;
-// 3. align_residuals over all pairs again with that q, then align_rmsd.
-constexpr std::size_t align_sums_size = 15;
+// 3. align_residuals over all pairs again with that q, then align_rmsd and
+//    align_rssd.
+constexpr std::size_t align_sums_size = 28;
 BatchResult align_accumulate(const double* a, const double* b, const double* weights,
                              std::size_t n, double* sums);
 BatchResult align_solve(const double* sums, double* out);
 void align_residuals(const double* a, const double* b, const double* weights, std::size_t n,
                      const double* q, double* sums);
 double align_rmsd(const double* sums);
+double align_rssd(const double* sums);
 
 // The least-angle rotation taking each `from` to its `to` (3 doubles each;
 // strides 0 or 3). On error detail[0] is 0 when `from` is bad, 1 for `to`.

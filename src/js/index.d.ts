@@ -168,14 +168,17 @@ export interface NearestRotation {
 export interface VectorAlignment {
   /** R minimising sum_i w_i ||a_i - R b_i||^2: it maps the b onto the a. Never a reflection. */
   rotation: Rotation;
-  /** sqrt(sum_i w_i ||a_i - R b_i||^2 / sum_i w_i); SciPy's rssd is rmsd * sqrt(sum_i w_i). */
+  /** sqrt(sum_i w_i ||a_i - R b_i||^2 / sum_i w_i), over the pairs of finite weight. */
   rmsd: number;
+  /** SciPy's rssd: sqrt(sum_i w_i ||a_i - R b_i||^2), over the pairs of finite weight. */
+  rssd: number;
   /**
-   * SciPy's sensitivity matrix (align_vectors(..., return_sensitivity=True)). Absent when
-   * the vectors do not determine the rotation: one pair, or all b parallel (R is then the
-   * least-angle rotation taking the b direction onto the a direction).
+   * SciPy's sensitivity matrix (align_vectors(..., return_sensitivity=True)), or null where it
+   * does not exist: one pair, a primary pair (weight Infinity), or all b parallel.
    */
-  sensitivity?: Matrix3;
+  sensitivity: Matrix3 | null;
+  /** false when the vectors leave a turn about one direction free (the least-angle R is taken). */
+  determined: boolean;
 }
 
 /** One rotation, immutable; holds its canonical unit quaternion. Nothing to free. */
@@ -206,7 +209,7 @@ export declare class Rotation {
   static fromFrameAxes(axes: FrameAxes, options?: DegreesOption): NearestRotation;
   /** Weighted chordal L2 mean (top eigenvector of sum w_i q_i q_i^T). Empty input, bad or all-zero weights -> error. */
   static mean(rotations: readonly Rotation[], weights?: NumberList | null): Rotation;
-  /** The rotation best mapping the vectors b onto the vectors a (Kabsch/Wahba), as SciPy's align_vectors(a, b). */
+  /** The rotation best mapping the vectors b onto the vectors a (Kabsch/Wahba), as SciPy 1.15's align_vectors(a, b); one weight may be Infinity (a primary pair, aligned exactly). */
   static alignVectors(a: ArrayLike<NumberList>, b: ArrayLike<NumberList>, weights?: NumberList | null): VectorAlignment;
   /** One Haar-uniform random rotation; seed: an integer in [0, 2^53 - 1] for a reproducible result. */
   static random(count?: undefined | null, seed?: number): Rotation;

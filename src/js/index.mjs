@@ -538,15 +538,18 @@ export class Rotation {
 
   /**
    * The rotation R that best maps the vectors b onto the vectors a: it
-   * minimises sum_i w_i ||a_i - R b_i||^2 (Wahba's problem, as SciPy's
+   * minimises sum_i w_i ||a_i - R b_i||^2 (Wahba's problem, as SciPy 1.15's
    * align_vectors(a, b)), by the SVD with the determinant fix, so never a
-   * reflection. Returns { rotation, rmsd, sensitivity? }:
+   * reflection. One weight may be Infinity: that pair is primary, its
+   * directions aligned exactly, and the others choose the turn about it.
+   * One pair alone is aligned so too (fromTwoVectors(b[0], a[0])).
+   * Returns { rotation, rmsd, rssd, sensitivity, determined }:
    * rmsd = sqrt(sum_i w_i ||a_i - R b_i||^2 / sum_i w_i), a weighted root
-   * mean square (SciPy's rssd is rmsd * sqrt(sum_i w_i));
-   * sensitivity, SciPy's sensitivity matrix (return_sensitivity=True), only
-   * when the vectors determine the rotation: absent for one pair or when all
-   * the b are parallel, where R is the least-angle rotation taking them onto
-   * the a (for one pair: fromTwoVectors(b[0], a[0])).
+   * mean square; rssd = sqrt(sum_i w_i ||a_i - R b_i||^2), SciPy's (both
+   * leave out the primary pair); sensitivity, SciPy's sensitivity matrix
+   * (return_sensitivity=True), or null where it does not exist: one pair, a
+   * primary pair, or b all parallel; determined: false when the vectors
+   * leave a turn about one direction free (the least-angle R is taken).
    */
   static alignVectors(vectorsA, vectorsB, weights) {
     const where = 'Rotation.alignVectors';
@@ -558,10 +561,21 @@ export class Rotation {
       throw new TypeError(`${where}: a and b must hold the same number of vectors, got ${n} and ${b.length}`);
     }
     if (weights === null) weights = undefined; // null or omitted: all 1
-    if (weights !== undefined) weights = check.weights(where, 'weights', weights, n, 'vector pair');
+    if (weights !== undefined) {
+      weights = check.weights(where, 'weights', weights, n, 'vector pair', true);
+      const p = weights.indexOf(Infinity);
+      const zero = (v) => v[0] === 0 && v[1] === 0 && v[2] === 0;
+      if (p >= 0 && (zero(a[p]) || zero(b[p]))) {
+        throw new RangeError(`${where}: a[${p}] and b[${p}] are the primary pair (weights[${p}] = Infinity), ` +
+          `aligned exactly, so neither may be zero, got ${describe(a[p])} and ${describe(b[p])}`);
+      }
+    }
+    if (typeof core.module.align_solve !== 'function') {
+      throw new Error(`${where}: this build of rotcalc has no vector alignment (the calculator page's build leaves it out)`);
+    }
     const chunk = Math.floor(core.half / 7);
     const aIndex = core.inIndex, bIndex = aIndex + 3 * chunk, wIndex = bIndex + 3 * chunk;
-    const sums = core.outIndex, solved = sums + 16;
+    const sums = core.outIndex, solved = sums + core.module.align_sums_size();
     const weighted = weights !== undefined;
     const load = (start, m) => {
       writeVectors(aIndex, a, start, m);
@@ -585,9 +599,13 @@ export class Rotation {
       if (n > chunk) load(start, m); // one chunk: still in place from the first pass
       core.module.align_residuals(aIndex * 8, bIndex * 8, weighted ? wIndex * 8 : 0, m, solved * 8, sums * 8);
     }
-    const result = { rotation: rotationAt(solved), rmsd: core.module.align_rmsd(sums * 8) };
-    if (core.heap[solved + 5] === 1) result.sensitivity = matrixAt(solved + 6);
-    return result;
+    return {
+      rotation: rotationAt(solved),
+      rmsd: core.module.align_rmsd(sums * 8),
+      rssd: core.module.align_rssd(sums * 8),
+      sensitivity: core.heap[solved + 5] === 1 ? matrixAt(solved + 6) : null,
+      determined: core.heap[solved + 4] === 1,
+    };
   }
 
   /**

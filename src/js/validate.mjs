@@ -187,20 +187,27 @@ export const check = {
 
   /**
    * n weights, one per item: numbers, finite, >= 0, not all zero.
-   * `of` names what they weigh, for the length message.
+   * `of` names what they weigh, for the length message. With `onePrimary`,
+   * one weight (no more) may be Infinity.
    */
-  weights(where, name, value, n, of) {
+  weights(where, name, value, n, of, onePrimary = false) {
     const length = isArrayLike(value) ? value.length : -1;
     if (length !== n) {
       throw new TypeError(`${where}: ${name} must be an array of ${n} numbers, one per ${of}, got ${describe(value)}` +
         (length >= 0 ? ` (${length} numbers)` : ''));
     }
     const copy = new Float64Array(n); // read once (see vector)
-    let positive = false;
+    let positive = false, primary = -1;
     for (let i = 0; i < n; ++i) {
       const w = value[i];
       if (typeof w !== 'number') throw new TypeError(`${where}: ${name}[${i}] must be a number, got ${describe(w)}`);
-      if (!Number.isFinite(w)) throw new RangeError(`${where}: ${name}[${i}] must be a finite number, got ${w} in ${describe(value)}`);
+      if (onePrimary && w === Infinity) {
+        if (primary >= 0) {
+          throw new RangeError(`${where}: ${name}[${primary}] and ${name}[${i}] are both Infinity; ` +
+            `at most one pair can be primary (aligned exactly): ${describe(value)}`);
+        }
+        primary = i;
+      } else if (!Number.isFinite(w)) throw new RangeError(`${where}: ${name}[${i}] must be a finite number${onePrimary ? ' or Infinity' : ''}, got ${w} in ${describe(value)}`);
       if (w < 0) throw new RangeError(`${where}: ${name}[${i}] must be >= 0, got ${w} in ${describe(value)}`);
       if (w > 0) positive = true;
       copy[i] = w;

@@ -88,7 +88,7 @@ TEST(TwoVectors, Errors) {
 
 struct Fit {
   Alignment a;
-  double rmsd;
+  double rmsd, rssd;
   Status status;
 };
 
@@ -103,6 +103,7 @@ Fit align(const std::vector<Vector3>& a, const std::vector<Vector3>& b,
     for (std::size_t i = 0; i < a.size(); ++i)
       add_residual(S, f.a.rotation, a[i], b[i], w[i], residual);
   f.rmsd = rmsd(S, residual);
+  f.rssd = rssd(S, residual);
   return f;
 }
 
@@ -243,6 +244,142 @@ TEST(Align, Errors) {
   EXPECT_EQ(add_pair(S, Vector3(0, INFINITY, 0), Vector3::UnitX(), 1.0), Status::non_finite);
   EXPECT_EQ(add_pair(S, Vector3::UnitX(), Vector3::UnitY(), 1.0), Status::ok);
   EXPECT_EQ(solve_alignment(S, out), Status::ok);  // now there is one pair of directions
+}
+
+// ---- a primary pair (weight +infinity), as SciPy 1.15 -----------------------
+
+const double inf = INFINITY;
+
+Matrix3 rows(std::initializer_list<double> m) {
+  Matrix3 R;
+  auto it = m.begin();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R(i, j) = *it++;
+  return R;
+}
+
+TEST(AlignPrimary, SciPysConstrainedCases) {
+  // SciPy 1.15's test_align_vectors_align_constrain, numbers as data: the
+  // primary +x of b onto +y of a, then the turn about it that takes the
+  // secondary's residual +y onto +z.
+  const Matrix3 expected = rows({0, 0, 1, 1, 0, 0, 0, 1, 0});
+  Fit fit = align({{0, 1, 0}, {0, 1, 1}}, {{1, 0, 0}, {1, 1, 0}}, {inf, 1});
+  ASSERT_EQ(fit.status, Status::ok);
+  EXPECT_TRUE(fit.a.determined);
+  EXPECT_FALSE(fit.a.has_sensitivity);
+  EXPECT_LE(max_abs(matrix_from_quaternion(fit.a.rotation), expected), 1e-15);
+  EXPECT_LE(fit.rssd, 1e-15);
+  // An inexact secondary: R b_1 = (0, 1, 2), a_1 = (0, 1, 1): rssd 1.
+  fit = align({{0, 1, 0}, {0, 1, 1}}, {{1, 0, 0}, {1, 2, 0}}, {inf, 1});
+  EXPECT_LE(max_abs(matrix_from_quaternion(fit.a.rotation), expected), 1e-15);
+  EXPECT_NEAR(fit.rssd, 1.0, 4 * eps);
+  EXPECT_NEAR(fit.rmsd, 1.0, 4 * eps);  // one finite weight of 1
+  // Random-looking vectors: SciPy's rssd 1.3101595297515016; worked to 50
+  // digits (the best turn's closed form, below) it is 1.31015952975150262777,
+  // which both round within 5 ulp.
+  const Vector3 a0(-1, 3, 2), b0(1, 2, 3);
+  fit = align({a0, {1, -1, 2}}, {b0, {-2, 3, -1}}, {inf, 1});
+  EXPECT_NEAR(fit.rssd, 1.3101595297515016, 4e-15);
+  EXPECT_NEAR(fit.rssd, 1.31015952975150262777, 2e-15);
+  EXPECT_LE((rotate(fit.a.rotation, b0) - a0).norm(), 4 * eps * a0.norm());
+}
+
+TEST(AlignPrimary, SciPysParallelAndAntiParallelCases) {
+  // test_align_vectors_parallel: the secondary b along the primary b leaves
+  // the turn free; the least-angle rotation, as a single pair.
+  Fit fit = align({{1, 0, 0}, {0, 1, 0}}, {{0, 1, 0}, {0, 1, 0}}, {inf, 1});
+  EXPECT_FALSE(fit.a.determined);
+  EXPECT_LE(max_abs(matrix_from_quaternion(fit.a.rotation), rows({0, 1, 0, -1, 0, 0, 0, 0, 1})), 1e-15);
+  fit = align({{1, 0, 0}}, {{0, 1, 0}}, {1});
+  EXPECT_LE(max_abs(matrix_from_quaternion(fit.a.rotation), rows({0, 1, 0, -1, 0, 0, 0, 0, 1})), 1e-15);
+  fit = align({{1, 0, 0}, {0, 1, 0}}, {{1, 0, 0}, {1, 0, 0}}, {inf, 1});
+  EXPECT_LE(max_abs(matrix_from_quaternion(fit.a.rotation), Matrix3::Identity()), 1e-15);
+  // test_align_vectors_antiparallel: exact half turns, primary aligned.
+  const Vector3 cases[3][2] = {{{1, 0, 0}, {0, 1, 0}}, {{0, 1, 0}, {1, 0, 0}}, {{0, 0, 1}, {0, 1, 0}}};
+  for (const auto& c : cases) {
+    fit = align({c[0], c[1]}, {-c[0], c[1]}, {inf, 1});
+    EXPECT_NEAR(angle_axis_from_quaternion(fit.a.rotation).angle, pi, 4 * eps);
+    EXPECT_LE((rotate(fit.a.rotation, -c[0]) - c[0]).norm(), 4 * eps);
+    EXPECT_LE((rotate(fit.a.rotation, c[1]) - c[1]).norm(), 4 * eps);  // the secondary too
+  }
+}
+
+TEST(AlignPrimary, TheSecondaryTurnByHand) {
+  // Primary z -> z; secondaries x -> Rz(alpha_i) x with weights w_i (and
+  // components along z, which the turn about z cannot change): the best turn
+  // is Rz(phi), phi = atan2(sum w sin alpha, sum w cos alpha).
+  const double a1 = 0.3, a2 = 1.1, w1 = 2, w2 = 5;
+  Fit fit = align({{0, 0, 2}, {std::cos(a1), std::sin(a1), 7}, {3 * std::cos(a2), 3 * std::sin(a2), -1}},
+                  {{0, 0, 0.5}, {1, 0, 4}, {3, 0, 2}}, {inf, w1, w2 / 9});  // w2 / 9: the projections have length 3
+  const double phi = std::atan2(w1 * std::sin(a1) + w2 * std::sin(a2), w1 * std::cos(a1) + w2 * std::cos(a2));
+  EXPECT_LE(angle_between(fit.a.rotation, aa(phi, Vector3::UnitZ())), 4 * eps);
+  // One secondary whose projection turns by exactly alpha: R = Rz(alpha).
+  fit = align({{0, 0, 1}, {std::cos(a2), std::sin(a2), 0}}, {{0, 0, 1}, {1, 0, 0}}, {inf, 1});
+  EXPECT_LE(angle_between(fit.a.rotation, aa(a2, Vector3::UnitZ())), 4 * eps);
+  EXPECT_LE(fit.rssd, 4 * eps);
+}
+
+TEST(AlignPrimary, PrimaryExactSecondaryOptimalInThePlane) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Vector3> a, b;
+    std::vector<double> w;
+    for (int i = 0; i < 4; ++i) {
+      a.emplace_back(n(rng), n(rng), n(rng));
+      b.emplace_back(n(rng), n(rng), n(rng));
+      w.push_back(i == 0 ? inf : 0.5 + std::abs(n(rng)));
+    }
+    const Fit fit = align(a, b, w);
+    ASSERT_EQ(fit.status, Status::ok);
+    EXPECT_TRUE(fit.a.determined);
+    // The primary directions aligned to 1e-15.
+    EXPECT_LE((rotate(fit.a.rotation, unit(b[0])) - unit(a[0])).norm(), 1e-15) << trial;
+    // Among the rotations that keep the primary aligned, R_t = Rot(t, a_0) R,
+    // the loss is least at t = 0: its derivative is 0 and it grows both ways.
+    auto loss = [&](double t) {
+      const Quaternion q = multiply(aa(t, unit(a[0])), fit.a.rotation);
+      double sum = 0;
+      for (int i = 1; i < 4; ++i) sum += w[i] * (a[i] - rotate(q, b[i])).squaredNorm();
+      return sum;
+    };
+    const double h = 1e-4, l0 = loss(0);
+    EXPECT_GT(loss(h), l0);
+    EXPECT_GT(loss(-h), l0);
+    EXPECT_LE(std::abs(loss(h) - loss(-h)), 1e-9 * l0) << trial;  // f'(0) = 0
+    EXPECT_NEAR(fit.rssd, std::sqrt(l0), 1e-13 * std::sqrt(l0));
+    // A huge finite weight on the same pair gives nearly the same rotation
+    // (SciPy's test_align_vectors_near_inf, 1e10 against inf to 1e-4).
+    w[0] = 1e10;
+    EXPECT_LE(angle_between(align(a, b, w).a.rotation, fit.a.rotation), 1e-4);
+  }
+}
+
+TEST(AlignPrimary, OnlyThePrimaryAndErrors) {
+  // The primary pair alone (others of weight 0): the least-angle rotation,
+  // nothing to measure the residual by.
+  Fit fit = align({{1, 2, 3}, {1, 0, 0}}, {{-3, 1, 2}, {0, 1, 0}}, {inf, 0});
+  ASSERT_EQ(fit.status, Status::ok);
+  EXPECT_FALSE(fit.a.determined);
+  Quaternion shortest;
+  ASSERT_EQ(rotation_between_vectors(Vector3(-3, 1, 2), Vector3(1, 2, 3), shortest), Status::ok);
+  EXPECT_LE(angle_between(fit.a.rotation, shortest), 2 * eps);
+  EXPECT_EQ(fit.rmsd, 0.0);
+  EXPECT_EQ(fit.rssd, 0.0);
+  // One finite pair: the same rotation; rssd keeps its weight, as SciPy.
+  fit = align({{2, 0, 0}}, {{0, 1, 0}}, {4});
+  EXPECT_NEAR(fit.rmsd, 1.0, 2 * eps);
+  EXPECT_NEAR(fit.rssd, 2.0, 4 * eps);
+  EXPECT_FALSE(fit.a.has_sensitivity);
+
+  AlignmentSums S;
+  EXPECT_EQ(add_pair(S, Vector3::Zero(), Vector3::UnitX(), inf), Status::zero_norm);
+  EXPECT_EQ(add_pair(S, Vector3::UnitX(), Vector3::Zero(), inf), Status::zero_norm);
+  EXPECT_EQ(add_pair(S, Vector3::UnitX(), Vector3::UnitY(), -inf), Status::bad_argument);
+  EXPECT_EQ(S.count, 0.0);  // unchanged
+  EXPECT_EQ(add_pair(S, Vector3::UnitX(), Vector3::UnitY(), inf), Status::ok);
+  EXPECT_EQ(add_pair(S, Vector3::UnitY(), Vector3::UnitZ(), inf), Status::bad_argument);  // a second
+  EXPECT_EQ(S.count, 1.0);
 }
 
 }  // namespace

@@ -76,7 +76,7 @@ test('alignVectors: empty, mismatched lengths, zero vectors, NaN, bad weights', 
   throwsWith(() => Rotation.alignVectors([[1, 0]], [[1, 0, 0]]), TypeError, /a\[0\] must be an array of 3 numbers/);
   throwsWith(() => Rotation.alignVectors([1, 0, 0], [[1, 0, 0]]), TypeError, /a\[0\] must be an array of 3 numbers, got 1/);
   throwsWith(() => Rotation.alignVectors('a', [[1, 0, 0]]), TypeError, /a must be an array of \[x, y, z\] vectors/);
-  throwsWith(() => Rotation.alignVectors([[1, 0, 0]], [[1, 0, 0]], [NaN]), RangeError, /weights\[0\] must be a finite number, got NaN/);
+  throwsWith(() => Rotation.alignVectors([[1, 0, 0]], [[1, 0, 0]], [NaN]), RangeError, /weights\[0\] must be a finite number or Infinity, got NaN/);
   throwsWith(() => Rotation.alignVectors([[1, 0, 0]], [[1, 0, 0]], [0]), RangeError, /weights are all zero/);
   throwsWith(() => Rotation.alignVectors([[1, 0, 0]], [[1, 0, 0]], [1, 1]), TypeError, /one per vector pair/);
   // A zero vector among others is harmless: it adds the same |b|^2 to every candidate's loss.

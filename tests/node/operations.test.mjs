@@ -158,7 +158,8 @@ test('alignVectors: one pair and anti-parallel pairs give the least-angle rotati
   const b = [1, 2, 3], a = [-2, 0.5, 1];
   const fit = Rotation.alignVectors([a], [b]);
   assert.ok(fit.rotation.equals(Rotation.fromTwoVectors(b, a), 16 * EPS));
-  assert.equal('sensitivity' in fit, false);
+  assert.equal(fit.sensitivity, null); // present and null: one pair has none
+  assert.equal(fit.determined, false);
   assertClose(fit.rmsd, norm(a.map((x, i) => x - unit(a)[i] * norm(b))), 32 * EPS); // |a - |b| a/|a||
   const flip = Rotation.alignVectors([[-1, -2, -3]], [b]);
   assertClose(flip.rotation.apply(b), [-1, -2, -3], 32 * EPS);

@@ -60,7 +60,9 @@ async function main(): Promise<void> {
   const mag: number = f.magnitude() + f.magnitude({ degrees: true });
   const mean: Rotation = R.mean([a, b, c], [1, 2, 3]).multiply(R.mean([a]));
   const fit: VectorAlignment = R.alignVectors([[1, 0, 0]], [[0, 1, 0]], [1]);
-  const sens: Matrix3 | undefined = fit.sensitivity;
+  const sens: Matrix3 | null = fit.sensitivity;
+  const rssd: number = fit.rssd + R.alignVectors([[1, 0, 0], [0, 1, 0]], [[0, 1, 0], [1, 0, 0]], [Infinity, 1]).rssd;
+  const determined: boolean = fit.determined;
   const rmsd: number = fit.rmsd + R.alignVectors([[1, 0, 0], [0, 1, 0]], [[0, 1, 0], [1, 0, 0]]).rmsd;
   const two: Rotation = R.fromTwoVectors([1, 0, 0], [0, 0, 1]);
   const one: Rotation = R.random();
