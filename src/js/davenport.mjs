@@ -7,9 +7,21 @@ import { check, describe, readOptions } from './validate.mjs';
 // Handed over by index.mjs: the loaded core and the ways into Rotation.
 let internal = null;
 
-/** @package Called once by index.mjs. */
+/**
+ * @package Called once by index.mjs. It hands RotationArray (which shares
+ * `parts`) the checks its batch forms need, as parts.davenport; the page's
+ * stand-in for this file leaves it unset.
+ */
 export function connectDavenport(parts) {
   internal = parts;
+  parts.davenport = { core, readAxes, readOrder, checkAxes };
+}
+
+/** The axes checked by the core (a call for no rotations), else the error naming them. */
+function checkAxes(where, c, flat, intrinsic, axes) {
+  c.heap.set(flat, c.inIndex);
+  const s = c.module.from_davenport(c.inAddress, intrinsic, c.inAddress, 0, 1, c.outAddress);
+  if (s !== internal.Status.ok) throw axesError(where, c, s, axes);
 }
 
 const DEG = Math.PI / 180;

@@ -83,6 +83,21 @@ export interface Reduced {
   right: number | null;
 }
 
+/** What RotationArray.reduce returns: one reduced rotation and index pair per rotation. */
+export interface ReducedArray {
+  rotation: RotationArray;
+  left: Uint32Array | null;
+  right: Uint32Array | null;
+}
+
+/** What RotationArray.eulerFamily returns: Rotation.eulerFamily's numbers, n of each. */
+export interface EulerFamilies {
+  gimbalLock: Uint8Array;
+  coefficient: Float64Array;
+  value: Float64Array;
+  middle: Float64Array;
+}
+
 export interface EulerAngles {
   /** First and third in [-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler). */
   angles: Vector3;
@@ -289,7 +304,9 @@ export declare class RotationArray {
   /** e: 3 numbers per rotation, the Euler vector theta * v. */
   static fromRotationVectors(e: BatchInput, options?: DegreesOption): RotationArray;
   /** angles: one number per letter of seq (1 to 3) per rotation, in its order. */
-  static fromEuler(seq: EulerSequence, angles: NumberList, options?: DegreesOption): RotationArray;
+  static fromEuler(seq: EulerSequence, angles: BatchInput, options?: DegreesOption): RotationArray;
+  /** 3 Davenport angles per rotation about the same axes, as Rotation.fromDavenport. */
+  static fromDavenport(axes: readonly NumberList[], order: DavenportOrder, angles: BatchInput, options?: DegreesOption): RotationArray;
   static fromRotations(rotations: readonly Rotation[]): RotationArray;
   /** angle, x, y, z per rotation (the axis any non-zero length), as Rotation.fromAngleAxis. */
   static fromAngleAxis(angleAxis: BatchInput, options?: DegreesOption): RotationArray;
@@ -321,6 +338,13 @@ export declare class RotationArray {
   /** 3 angles per rotation in the order of seq, ranges as Rotation.toEuler (no gimbal-lock flags). */
   toEuler<O extends BatchOut = Float64Array>(seq: EulerSequence, out?: O): O;
   toEuler<O extends BatchOut = Float64Array>(seq: EulerSequence, options?: DegreesOption, out?: O): O;
+  /** 3 Davenport angles per rotation, ranges as Rotation.toDavenport (no gimbal-lock flags). */
+  toDavenport<O extends BatchOut = Float64Array>(axes: readonly NumberList[], order: DavenportOrder, out?: O): O;
+  toDavenport<O extends BatchOut = Float64Array>(axes: readonly NumberList[], order: DavenportOrder, options?: DegreesOption, out?: O): O;
+  /** Rotation.eulerFamily per rotation; fixed is 'sum' where coefficient > 0. */
+  eulerFamily(seq: EulerSequence, options?: DegreesOption): EulerFamilies;
+  /** Rotation.reduce per rotation: indices into left and right (null for a side left out). */
+  reduce(options?: { left?: RotationArray | Rotation; right?: RotationArray | Rotation }): ReducedArray;
 
   /**
    * Rotated vectors, 3 numbers each: 3N numbers, rotation i applied to vector i;

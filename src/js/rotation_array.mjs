@@ -9,6 +9,7 @@
 // naming its index and values. Constructors return nothing on error; a call
 // writing into `out` may have written the elements before the bad one.
 import { describe, parseSequence, readOptions } from './validate.mjs';
+import { reduceQuaternions } from './groups.mjs';
 
 const DEG = Math.PI / 180;
 
@@ -35,6 +36,13 @@ function core(where) {
   const c = internal && internal.core();
   if (!c) throw new Error(`${where}: call and await init() before using rotcalc`);
   return c;
+}
+
+/** Davenport's checks, handed over by davenport.mjs (absent in the page's build). */
+function davenport(where) {
+  const d = internal && internal.davenport;
+  if (!d) throw new Error(`${where}: this build of rotcalc has no Davenport angles (the calculator page's build leaves them out)`);
+  return { c: d.core(where), ...d };
 }
 
 // ---------------------------------------------------------------- HeapArray
@@ -462,16 +470,44 @@ export class RotationArray {
     const { degrees } = readOptions(where, options, { degrees: false });
     const { axes, intrinsic, count } = parseSequence(where, seq, true);
     const scale = degrees ? DEG : 1;
-    let input = angles, what = 'angle triple';
-    if (count < 3) { // completed to triples: the added axes turn by 0 (parseSequence)
-      what = count === 1 ? 'angle' : 'angle pair';
-      const data = flat(where, 'angles', angles, count, what);
-      const n = data.length / count;
-      input = new Float64Array(3 * n);
-      for (let i = 0; i < n; ++i) for (let k = 0; k < count; ++k) input[3 * i + k] = data[count * i + k];
+    if (count === 3) {
+      return RotationArray.#build(where, 'angles', 'angle triple', angles, 3,
+        (c, i, n, o) => c.from_euler(axes[0], axes[1], axes[2], intrinsic, i, n, scale, o));
     }
-    return RotationArray.#build(where, 'angles', what, input, 3,
-      (c, i, n, o) => c.from_euler(axes[0], axes[1], axes[2], intrinsic, i, n, scale, o));
+    // Completed to triples: the added axes turn by 0 (parseSequence). A
+    // HeapArray is copied out first (the result's allocation may move memory).
+    const c = core(where);
+    const what = count === 1 ? 'angle' : 'angle pair';
+    const data = source(where, 'angles', angles, count, what).view().slice();
+    const n = data.length / count;
+    const input = new Float64Array(3 * n);
+    for (let i = 0; i < n; ++i) for (let k = 0; k < count; ++k) input[3 * i + k] = data[count * i + k];
+    return RotationArray.#make(where, n, (q) => {
+      const bad = run(c, n, [{ data: input, width: 3 }, { address: q, width: 4 }],
+        (a, m) => c.from_euler(axes[0], axes[1], axes[2], intrinsic, a[0], m, scale, a[1]));
+      if (bad) throw elementError(where, 'angles', what, data, count, bad.index, bad.status);
+    });
+  }
+
+  /**
+   * Davenport angles, 3 per rotation, about the same axes (see
+   * Rotation.fromDavenport): through its kernel, element for element equal.
+   */
+  static fromDavenport(axes, order, angles, options) {
+    const where = 'RotationArray.fromDavenport';
+    const { c, readAxes, readOrder, checkAxes } = davenport(where);
+    const { degrees } = readOptions(where, options, { degrees: false });
+    const n3 = Float64Array.from(readAxes(where, axes));
+    const intrinsic = readOrder(where, order);
+    checkAxes(where, c, n3, intrinsic, axes);
+    const scale = degrees ? DEG : 1;
+    const input = source(where, 'angles', angles, 3, 'angle triple');
+    const n = input.length / 3;
+    return RotationArray.#make(where, n, (q) => {
+      const bad = run(c, n, [{ data: n3, width: 9, broadcast: true }, operand(input, 3, 0), { address: q, width: 4 }],
+        (a, m) => c.module.from_davenport(a[0], intrinsic, a[1], m, scale, a[2]));
+      if (bad) throw elementError(where, 'angles', 'angle triple', input.view(), 3, bad.index, bad.status);
+    });
   }
 
   /** angle, x, y, z per rotation (chapter eq. 1.29): the axis of any length but 0, as Rotation.fromAngleAxis. */
@@ -621,6 +657,66 @@ export class RotationArray {
     const scale = degrees ? DEG : 1;
     return this.#export(where, 3, target, '3 per rotation',
       (c, q, n, o) => c.to_euler(axes[0], axes[1], axes[2], intrinsic, q, n, scale, o, 0));
+  }
+
+  /**
+   * 3 Davenport angles per rotation about `axes` (see Rotation.toDavenport;
+   * no gimbal-lock flags, as toEuler). Called as (axes, order, out),
+   * (axes, order, options) or (axes, order, options, out).
+   */
+  toDavenport(axes, order, options, out) {
+    const where = 'RotationArray.toDavenport';
+    const { c, readAxes, readOrder, checkAxes } = davenport(where);
+    const [{ degrees }, target] = optionsAndOut(where, options, out, { degrees: false });
+    const n3 = Float64Array.from(readAxes(where, axes));
+    const intrinsic = readOrder(where, order);
+    checkAxes(where, c, n3, intrinsic, axes);
+    const scale = degrees ? DEG : 1;
+    const q = this.#address(where);
+    const n = this.#n;
+    const t = output(where, target, 3 * n, '3 per rotation');
+    noOverlap(where, { address: q, length: 4 * n }, 4, t, 3);
+    run(c, n, [{ data: n3, width: 9, broadcast: true }, { address: q, width: 4 }, { ...operand(t, 3, 0), output: true }],
+      (a, m) => c.module.to_davenport(a[0], intrinsic, a[1], m, scale, a[2], 0));
+    return t.result;
+  }
+
+  /**
+   * Rotation.eulerFamily for every rotation, as arrays of n:
+   * { gimbalLock: Uint8Array (1 or 0), coefficient, value, middle:
+   * Float64Array } (fixed is 'sum' where coefficient > 0, else 'difference').
+   */
+  eulerFamily(seq, options) {
+    const where = 'RotationArray.eulerFamily';
+    const c = core(where);
+    const { degrees } = readOptions(where, options, { degrees: false });
+    const { axes, intrinsic } = parseSequence(where, seq);
+    const q = this.#address(where);
+    const n = this.#n;
+    const packed = new Float64Array(4 * n); // per rotation: gimbal lock, coefficient, value, middle
+    run(c, n, [{ address: q, width: 4 }, { data: packed, width: 4, output: true }],
+      (a, m) => c.module.euler_families(axes[0], axes[1], axes[2], intrinsic, a[0], m, degrees ? DEG : 1, a[1]));
+    const out = { gimbalLock: new Uint8Array(n), coefficient: new Float64Array(n), value: new Float64Array(n), middle: new Float64Array(n) };
+    for (let i = 0; i < n; ++i) {
+      out.gimbalLock[i] = packed[4 * i] === 1 ? 1 : 0;
+      out.coefficient[i] = packed[4 * i + 1];
+      out.value[i] = packed[4 * i + 2];
+      out.middle[i] = packed[4 * i + 3];
+    }
+    return out;
+  }
+
+  /**
+   * Rotation.reduce for every rotation: { rotation (a RotationArray),
+   * left, right (Uint32Array indices into options.left and .right, null
+   * for a side left out) }.
+   */
+  reduce(options) {
+    const where = 'RotationArray.reduce';
+    this.#address(where);
+    const { q, left, right } = reduceQuaternions(where, this.#h.array.slice(), options);
+    const rotation = RotationArray.#make(where, this.#n, (address) => core(where).heap.set(q, address / 8));
+    return { rotation, left, right };
   }
 
   /** angle, x, y, z per rotation, angle in [0, pi] (or degrees), as Rotation.toAngleAxis. Called as (out), (options) or (options, out). */

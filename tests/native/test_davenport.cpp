@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/davenport.hpp"
 #include "core/euler.hpp"
@@ -102,6 +103,38 @@ TEST(Davenport, BadAxesAreRejected) {
   const double angles[3] = {0, INFINITY, 0};
   double q[4];
   EXPECT_EQ(from_davenport(ok, false, angles, 1, 1.0, q).status, Status::non_finite);
+}
+
+TEST(Davenport, ManyAtOnceAreEachAloneBitForBit) {
+  // RotationArray.fromDavenport and toDavenport hand the kernels n elements
+  // at once: each equals the call for that element alone, and an empty call
+  // still checks the axes (so a batch of none rejects bad axes too).
+  const double C = std::sqrt(0.5);
+  const double axes[9] = {C, C, 0, 0, 0, 1, 1, 2, 0};
+  const std::size_t n = 25;
+  std::vector<double> angles(3 * n), q(4 * n), back(3 * n), lock(n);
+  for (std::size_t i = 0; i < 3 * n; ++i) angles[i] = 3.0 * std::sin(1.0 + 0.77 * static_cast<double>(i));
+  for (bool intrinsic : {false, true}) {
+    for (double unit : {1.0, pi / 180}) {
+      ASSERT_EQ(from_davenport(axes, intrinsic, angles.data(), n, unit, q.data()).status, Status::ok);
+      ASSERT_EQ(to_davenport(axes, intrinsic, q.data(), n, unit, back.data(), lock.data()).status, Status::ok);
+      for (std::size_t i = 0; i < n; ++i) {
+        double one[4], a[3], g;
+        ASSERT_EQ(from_davenport(axes, intrinsic, angles.data() + 3 * i, 1, unit, one).status, Status::ok);
+        for (int k = 0; k < 4; ++k) EXPECT_EQ(q[4 * i + k], one[k]) << i;
+        ASSERT_EQ(to_davenport(axes, intrinsic, q.data() + 4 * i, 1, unit, a, &g).status, Status::ok);
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(back[3 * i + k], a[k]) << i;
+        EXPECT_EQ(lock[i], g);
+      }
+      // Without gimbal-lock flags (null) the angles are the same.
+      std::vector<double> plain(3 * n);
+      ASSERT_EQ(to_davenport(axes, intrinsic, q.data(), n, unit, plain.data(), nullptr).status, Status::ok);
+      EXPECT_EQ(plain, back);
+    }
+  }
+  const double skew[9] = {1, 0, 0, 1, 1, 0, 0, 0, 1};
+  double none[1];
+  EXPECT_EQ(from_davenport(skew, false, none, 0, 1.0, none).status, Status::not_orthogonal);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <vector>
 
 #include "core/angle_axis.hpp"
 #include "core/explain.hpp"
@@ -142,6 +143,29 @@ TEST(EulerFamily, HandDerivedCases) {
   // Not locked: flagged so.
   EXPECT_FALSE(
       euler_family(sequence("ZYX"), from_euler(sequence("ZYX"), 0.5, 0.4, 0.2)).gimbal_lock);
+}
+
+TEST(EulerFamily, ManyAtOnceAreEachAloneBitForBit) {
+  // RotationArray.eulerFamily hands the kernel n rotations at once: each
+  // block of 4 equals the call for that rotation alone, and the single value.
+  const EulerSequence s = sequence("ZYX");
+  const std::size_t n = 12;
+  std::vector<double> q(4 * n), out(4 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double b = i % 3 == 0 ? pi / 2 : 0.3 * static_cast<double>(i) - 1.5;  // some locked
+    const Quaternion r = from_euler(s, 0.1 * static_cast<double>(i), b, -0.4);
+    q[4 * i] = r.w, q[4 * i + 1] = r.x, q[4 * i + 2] = r.y, q[4 * i + 3] = r.z;
+  }
+  euler_families(s, q.data(), n, 1.0, out.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    double one[4];
+    euler_families(s, q.data() + 4 * i, 1, 1.0, one);
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(out[4 * i + k], one[k]) << i;
+    const EulerFamily f = euler_family(s, {q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]});
+    EXPECT_EQ(out[4 * i], f.gimbal_lock ? 1.0 : 0.0);
+    EXPECT_EQ(out[4 * i + 2], f.value);
+    EXPECT_EQ(i % 3 == 0, f.gimbal_lock) << i;
+  }
 }
 
 TEST(EulerFamily, MovingAlongTheFamilyKeepsTheRotationInAll24Conventions) {

@@ -88,5 +88,29 @@ TEST(Groups, ReduceNeverIncreasesTheAngle) {
   }
 }
 
+TEST(Groups, ReduceOfManyIsEachAloneBitForBit) {
+  // RotationArray.reduce hands the kernel m rotations at once: each result
+  // and index pair equals the call for that rotation alone.
+  std::vector<double> l, r;
+  for (const Quaternion& q : elements('O', 1)) l.insert(l.end(), {q.w, q.x, q.y, q.z});
+  for (const Quaternion& q : elements('D', 3, 0)) r.insert(r.end(), {q.w, q.x, q.y, q.z});
+  const std::size_t m = 30;
+  std::vector<double> p(4 * m), out(4 * m), li(m), ri(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    Quaternion u;
+    normalize({std::cos(0.2 * k), std::sin(0.5 * k), std::cos(0.9 * k + 2), std::sin(1.7 * k)}, u);
+    u = canonical(u);
+    p[4 * k] = u.w, p[4 * k + 1] = u.x, p[4 * k + 2] = u.y, p[4 * k + 3] = u.z;
+  }
+  reduce(p.data(), m, l.data(), l.size() / 4, r.data(), r.size() / 4, out.data(), li.data(), ri.data());
+  for (std::size_t k = 0; k < m; ++k) {
+    double one[4], a, b;
+    reduce(p.data() + 4 * k, 1, l.data(), l.size() / 4, r.data(), r.size() / 4, one, &a, &b);
+    for (int j = 0; j < 4; ++j) EXPECT_EQ(out[4 * k + j], one[j]) << k;
+    EXPECT_EQ(li[k], a);
+    EXPECT_EQ(ri[k], b);
+  }
+}
+
 }  // namespace
 }  // namespace rotcalc::test

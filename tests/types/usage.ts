@@ -112,6 +112,15 @@ async function main(): Promise<void> {
   const rm = RA.fromMatrices([1, 0, 0, 0, 1, 0, 0, 0, 1], { orthonormalize: false, tolerance: 1e-6 });
   const re = RA.fromRotationVectors(new Float64Array(3), { degrees: true });
   const reu = RA.fromEuler('ZYX', [0, 0, 0], { degrees: false });
+  const rd: RotationArray = RA.fromDavenport([[1, 0, 0], [0, 1, 0], [0, 0, 1]], 'intrinsic', new Float64Array(3), { degrees: true });
+  const rdAngles: Float64Array = rd.toDavenport([[1, 0, 0], [0, 1, 0], [0, 0, 1]], 'extrinsic', { degrees: true });
+  const families = rd.eulerFamily('xyz');
+  const locked: Uint8Array = families.gimbalLock;
+  const famValue: Float64Array = families.value;
+  const reducedArray = rd.reduce({ left: R.createGroup('O') });
+  const reducedIdx: Uint32Array | null = reducedArray.left;
+  const reducedRs: RotationArray = reducedArray.rotation;
+  console.log(rdAngles, locked, famValue, reducedIdx, reducedRs, RA.fromEuler('z', lib.memory.alloc(1)));
   const rr = RA.fromRotations([a, b]);
   const n: number = rs.length + rr.at(-1).angleTo(a);
   const out: Float64Array = rs.toQuaternions(new Float64Array(4));
