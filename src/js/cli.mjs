@@ -43,7 +43,12 @@ paste box reads: plain, bracketed, NumPy array(...), PyTorch tensor(...), MATLAB
 TARGET (what to print; default all):
   quat, matrix, angle-axis, axis-angle, pairs (both angle-axis pairs), rotvec,
   mrp, rodrigues (none for a half turn), euler:SEQ, all (every representation,
-  both angle-axis pairs, euler:ZYX and the input's own sequence)
+  both angle-axis pairs, euler:ZYX and the input's own sequence),
+  davenport:AXES:ORDER   Davenport angles about three axes, each a letter (x, y, z,
+                      -x, ...) or a bracketed vector [1,1,0], one after another or
+                      separated by ;  ORDER is extrinsic (fixed axes) or intrinsic
+                      (moving axes); consecutive axes orthogonal, e.g.
+                      davenport:zxz:intrinsic or "davenport:[1,1,0];z;[1,-1,0]:extrinsic"
 
 options:
   -t, --to TARGET       targets, comma-separated or repeated
@@ -54,6 +59,9 @@ options:
       --from-frame C    with --to-frame: the input is in coordinate convention C and is
       --to-frame C      printed in convention C (ros, ned, enu, opencv, opengl, unity,
                         unreal, blender, or signed axes of ros's such as -y+z+x, or RUF)
+      --group G         print the rotation l r of least angle, l from the rotation
+                        group G: I, O, T, Cn or Dn (main axis z; Cn:x or Dn:y for
+                        another), as SciPy's reduce(left=G); e.g. --group O
       --tolerance T     largest accepted ||R^T R - I|| for a matrix (default 1e-6)
       --format F        text (default), csv or json
       --json            same as --format json (JSON Lines with -)
@@ -90,6 +98,7 @@ const OPTIONS = {
   tolerance: { type: 'string' },
   'from-frame': { type: 'string' },
   'to-frame': { type: 'string' },
+  group: { type: 'string' },
   format: { type: 'string' },
   json: { type: 'boolean' },
   header: { type: 'boolean' },
@@ -152,6 +161,47 @@ function sequenceOf(word, where) {
     throw new UsageError(`${where} ${JSON.stringify(word)}: ${JSON.stringify(seq)} is not an Euler sequence: use 3 letters of x, y, z, all lower case (extrinsic) or all upper case (intrinsic), no letter twice in a row`);
   }
   return seq;
+}
+
+const AXIS_LETTERS = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
+const DAVENPORT_FORM = 'davenport:AXES:ORDER, e.g. davenport:zxz:intrinsic or davenport:[1,1,0];z;[1,-1,0]:extrinsic';
+
+/**
+ * "davenport:AXES:ORDER" -> { axes, order, text }: three axes, each a
+ * signed letter or a bracketed vector, optionally separated by ';'. Their
+ * orthogonality is checked by the facade once it is loaded (checkTargets).
+ */
+function davenportOf(word) {
+  const rest = word.slice(word.indexOf(':') + 1);
+  const cut = rest.lastIndexOf(':');
+  const text = cut < 0 ? rest : rest.slice(0, cut);
+  const order = cut < 0 ? '' : rest.slice(cut + 1).toLowerCase();
+  if (order !== 'extrinsic' && order !== 'intrinsic') {
+    throw new UsageError(`target ${JSON.stringify(word)} needs its order after the axes, :extrinsic (fixed axes) or :intrinsic (moving axes): ${DAVENPORT_FORM}`);
+  }
+  const axes = [];
+  const token = /\s*;?\s*(?:([+-]?)([xyz])|\[([^\]]*)\])/iy;
+  let at = 0;
+  while (at < text.length && axes.length < 4) {
+    token.lastIndex = at;
+    const m = token.exec(text);
+    if (!m) break;
+    at = token.lastIndex;
+    if (m[2]) {
+      const sign = m[1] === '-' ? -1 : 1;
+      axes.push(AXIS_LETTERS[m[2].toLowerCase()].map((x) => sign * x + 0));
+    } else {
+      const v = m[3].split(',').map((x) => (x.trim() === '' ? NaN : Number(x)));
+      if (v.length !== 3 || !v.every(Number.isFinite)) {
+        throw new UsageError(`target ${JSON.stringify(word)}: the axis [${m[3]}] must be 3 finite numbers separated by commas`);
+      }
+      axes.push(v);
+    }
+  }
+  if (axes.length !== 3 || text.slice(at).trim() !== '') {
+    throw new UsageError(`target ${JSON.stringify(word)} needs three axes, each a letter x, y, z (signed: -x) or a vector [a,b,c]: ${DAVENPORT_FORM}`);
+  }
+  return { axes, order, text };
 }
 
 // ---------------------------------------------------------------- inputs
@@ -368,6 +418,29 @@ function target(id, ctx) {
         block: (r) => { const g = value(r); return g ? { rows: [g] } : { rows: [[]], note: 'none: a half turn has no Rodrigues vector' }; },
       };
     }
+    case 'davenport': {
+      const { axes, order, text } = ctx.davenport;
+      const name = `davenport_${order}_${text}`;
+      const angles = (r) => r.toDavenport(axes, order, d);
+      return {
+        key: name,
+        label: `davenport ${text} (${order}, ${unit})`, angles: true,
+        columns: [1, 2, 3].map((k) => `${name}_${k}`),
+        row: (r) => angles(r).angles,
+        batch: (rs) => rs.toDavenport(axes, order, d),
+        json: angles,
+        block: (r) => { const e = angles(r); return { rows: [e.angles], note: e.gimbalLock ? 'gimbal lock: the middle angle is at its singular value' : undefined }; },
+        // The axes' orthogonality, checked by the facade once it is loaded.
+        check: (lib) => {
+          try {
+            lib.Rotation.identity().toDavenport(axes, order);
+          } catch (e) {
+            if (!(e instanceof RangeError || e instanceof TypeError)) throw e;
+            throw new UsageError(`target davenport:${text}:${order}: ${e.message.replace(/^Rotation\.toDavenport: /, '')}`);
+          }
+        },
+      };
+    }
     default: { // euler:SEQ
       const seq = id.slice(6);
       const intrinsic = seq === seq.toUpperCase();
@@ -387,10 +460,28 @@ function target(id, ctx) {
   }
 }
 
-const TARGET_LIST = 'quat, matrix, angle-axis, axis-angle, pairs, rotvec, mrp, rodrigues, euler:SEQ or all';
+const TARGET_LIST = 'quat, matrix, angle-axis, axis-angle, pairs, rotvec, mrp, rodrigues, euler:SEQ, davenport:AXES:ORDER or all';
 
-function targetIds(flags, input) {
-  const words = (flags.to ?? ['all']).flatMap((t) => t.split(',')).map((t) => t.trim()).filter((t) => t !== '');
+/** Targets are separated by commas outside brackets (an axis [1,1,0] keeps its own). */
+function splitTargets(text) {
+  const words = [];
+  let depth = 0, start = 0;
+  for (let i = 0; i < text.length; ++i) {
+    const ch = text[i];
+    if (ch === '[') depth += 1;
+    else if (ch === ']') depth = Math.max(0, depth - 1);
+    else if (ch === ',' && depth === 0) {
+      words.push(text.slice(start, i));
+      start = i + 1;
+    }
+  }
+  words.push(text.slice(start));
+  return words;
+}
+
+/** Target ids; a Davenport target is 'davenport' with its axes in ctx.davenport (one per run). */
+function targetIds(flags, input, ctx) {
+  const words = (flags.to ?? ['all']).flatMap(splitTargets).map((t) => t.trim()).filter((t) => t !== '');
   if (words.length === 0) throw new UsageError(`--to needs a target: ${TARGET_LIST}`);
   const ids = [];
   const add = (id) => { if (!ids.includes(id)) ids.push(id); };
@@ -401,6 +492,13 @@ function targetIds(flags, input) {
       if (input.seq) add(`euler:${input.seq}`);
     } else if (lower.startsWith('euler')) {
       add(`euler:${sequenceOf(word, 'target')}`);
+    } else if (lower.startsWith('davenport')) {
+      const wanted = davenportOf(word);
+      if (ctx.davenport && JSON.stringify(ctx.davenport) !== JSON.stringify(wanted)) {
+        throw new UsageError(`one Davenport target per run: got davenport:${ctx.davenport.text}:${ctx.davenport.order} and ${word}`);
+      }
+      ctx.davenport = wanted;
+      add('davenport');
     } else if (TARGET_NAMES[lower]) {
       add(TARGET_NAMES[lower]);
     } else {
@@ -712,6 +810,33 @@ function frameChange(frames, flags) {
 }
 
 /**
+ * --group G: after the coordinate change, each rotation r becomes the l r of
+ * least angle, l from the group (Rotation.reduce({ left })). The group is
+ * made, and checked, before any input is read.
+ */
+function reduction(lib, flags, reframe) {
+  const word = flags.group;
+  if (word === undefined) return reframe;
+  const [name, axis = 'Z', extra] = word.split(':');
+  let left;
+  try {
+    if (extra !== undefined) throw new RangeError(`give the group as G or G:AXIS, got ${JSON.stringify(word)}`);
+    left = lib.Rotation.createGroup(name.trim(), axis.trim());
+  } catch (e) {
+    if (!(e instanceof RangeError || e instanceof TypeError)) throw e;
+    throw new UsageError(`--group: ${e.message.replace(/^Rotation\.createGroup: /, '')}`);
+  }
+  return (r) => {
+    const framed = reframe(r);
+    if (Array.isArray(framed)) return framed.map((x) => x.reduce({ left }).rotation);
+    const reduced = framed.reduce({ left }).rotation;
+    // A RotationArray lives in WASM memory: give back the intermediate one.
+    if (framed !== r && framed instanceof lib.RotationArray) framed.free();
+    return reduced;
+  };
+}
+
+/**
  * Run the command line. Returns the exit status; writes only to io.stdout
  * and io.stderr.
  */
@@ -737,10 +862,11 @@ export async function main(argv, io) {
       throw new UsageError('--skip-bad, --progress and --no-progress apply to - (standard input) only');
     }
     const ctx = { degrees: Boolean(flags.degrees), scalarFirst: !flags['scalar-last'], alternative: Boolean(flags.alternative) };
-    const fields = targetIds(flags, input).map((id) => target(id, ctx));
+    const fields = targetIds(flags, input, ctx).map((id) => target(id, ctx));
 
     const lib = await init();
-    flags.reframe = frameChange(lib.frames, flags);
+    for (const f of fields) f.check?.(lib);
+    flags.reframe = reduction(lib, flags, frameChange(lib.frames, flags));
     if (streaming) {
       await convertStream(lib, input, fields, flags, io);
       return 0;
