@@ -75,6 +75,9 @@ add_library(rotcalc_core STATIC
   src/core/groups.cpp)
 target_include_directories(rotcalc_core PUBLIC src)
 target_link_libraries(rotcalc_core PUBLIC ${EIGEN_TARGET})
+# The spline's compensated Horner (keyframes.cpp) relies on each product and
+# sum being rounded on its own: no fused multiply-add where -march allows one.
+set_source_files_properties(src/core/keyframes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # No heap in Eigen's fixed-size paths; make any accidental dynamic use loud.
 target_compile_definitions(rotcalc_core PUBLIC EIGEN_NO_MALLOC_IN_FIXED_SIZE=1)
 if(NOT MSVC)

@@ -20,6 +20,42 @@ void store(const Quaternion& q, double* p) {
 Vector3 load3(const double* p) { return {p[0], p[1], p[2]}; }
 void store3(const Vector3& v, double* p) { p[0] = v.x(), p[1] = v.y(), p[2] = v.z(); }
 
+// a b = p + e and a + b = s + e exactly: Dekker's product (no fused
+// multiply-add: CMakeLists.txt compiles this file with -ffp-contract=off)
+// and Knuth's two-sum.
+void two_product(double a, double b, double& p, double& e) {
+  constexpr double split = 134217729.0;  // 2^27 + 1
+  p = a * b;
+  const double ca = split * a, ah = ca - (ca - a), al = a - ah;
+  const double cb = split * b, bh = cb - (cb - b), bl = b - bh;
+  e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+}
+void two_sum(double a, double b, double& s, double& e) {
+  s = a + b;
+  const double z = s - a;
+  e = (a - (s - z)) + (b - z);
+}
+
+// p(s) = ((c0 s + c1) s + c2) s by compensated Horner (Graillat, Langlois
+// and Louvet, 2005): as accurate as Horner in twice the precision, then
+// rounded. The terms of a segment's cubic can be many times |p| (large
+// rates at the keyframes cancelling), and plain Horner's error grows with
+// them: the accuracy report measured 14.9 eps of rotation at worst, against
+// 3.9 for the slerp. Plain Horner where the splitting would overflow.
+double cubic(double c0, double c1, double c2, double s) {
+  double r, p, pe, se;
+  two_product(c0, s, p, pe);
+  two_sum(p, c1, r, se);
+  double err = pe + se;
+  two_product(r, s, p, pe);
+  two_sum(p, c2, r, se);
+  err = err * s + (pe + se);
+  two_product(r, s, p, pe);
+  err = err * s + pe;
+  const double out = p + err;
+  return std::isfinite(out) ? out : ((c0 * s + c1) * s + c2) * s;
+}
+
 // q_k exp(p), canonical.
 __attribute__((noinline)) Quaternion from_segment(const Quaternion& qk, const Vector3& p) {
   Quaternion e;
@@ -189,7 +225,8 @@ BatchResult spline_evaluate(const double* times, const double* q, const double* 
     const double s = t[i] - times[k];
     const Vector3 c0 = load3(coefficients + 9 * k), c1 = load3(coefficients + 9 * k + 3),
                   c2 = load3(coefficients + 9 * k + 6);
-    const Vector3 p = ((c0 * s + c1) * s + c2) * s;
+    const Vector3 p(cubic(c0.x(), c1.x(), c2.x(), s), cubic(c0.y(), c1.y(), c2.y(), s),
+                    cubic(c0.z(), c1.z(), c2.z(), s));
     if (order == 0) {
       store(from_segment(load(q + 4 * k), p), out + 4 * i);
       continue;

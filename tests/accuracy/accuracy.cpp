@@ -35,6 +35,8 @@
 #include <vector>
 
 #include "core/batch.hpp"
+#include "core/davenport.hpp"
+#include "core/keyframes.hpp"
 #include "core/matrix.hpp"
 #include "reference.hpp"
 #include "stats.hpp"
@@ -65,8 +67,30 @@ enum Route : int {
   q_euler = 14,     // fromQuaternion(q).toEuler(seq)
   R_euler = 15,     // fromMatrix(R).toEuler(seq)
   orthonormal = 16,  // fromMatrix(M, { orthonormalize: true }).toMatrix()
-  convert_q_R = 17   // convert('quaternion', q, 'matrix'): R(q) over |q|^2, q not normalised
+  convert_q_R = 17,  // convert('quaternion', q, 'matrix'): R(q) over |q|^2, q not normalised
+  dav_q = 18,        // fromDavenport(axes, order, angles)     -> quaternion
+  q_dav = 19,        // fromQuaternion(q).toDavenport(axes, order)
+  slerp_kf = 20,     // new Slerp(times, rotations).at(t)       (one keyframe problem per element)
+  spline_kf = 21     // new RotationSpline(times, rotations).at(t), and its coefficients
 };
+
+// Davenport axes, by index (Sequence::axes[0] of the routes dav_q, q_dav;
+// wasm.mjs holds the same table): consecutive axes orthogonal, none a
+// coordinate axis, not unit, lambda (n1 to n3 about n2) pi/2, general, 0.
+constexpr int davenport_sets = 3;
+const double davenport_axes_table[davenport_sets][9] = {
+    {1, 1, 0, 0, 0, 1, 1, -1, 0},
+    {1, 2, 3, 3, 0, -1, 1, 5, 3},
+    {1, 2, 3, 3, 0, -1, 1, 2, 3},
+};
+
+// A keyframe problem (slerp_kf, spline_kf): kf_keys times, kf_keys unit
+// quaternions, kf_times evaluation times; the spline also returns its
+// coefficients (9 per segment), so each implementation's rotations are
+// checked against its own cubic evaluated in quad.
+constexpr int kf_keys = 5, kf_times = 8;
+constexpr int kf_input = kf_keys + 4 * kf_keys + kf_times;
+constexpr int kf_coefficients = 9 * (kf_keys - 1);
 
 struct Sequence {
   int axes[3];
@@ -101,6 +125,9 @@ int input_size(Route r) {
     case q_to_R: case q_R_q: case log_q: case aa_q: case pairs_q: case q_euler: case convert_q_R: return 4;
     case exp_R: case exp_log: case euler_q: return 3;
     case aa_aa: return 4;
+    case dav_q: return 3;
+    case q_dav: return 4;
+    case slerp_kf: case spline_kf: return kf_input;
   }
   return 0;
 }
@@ -111,6 +138,10 @@ int output_size(Route r) {
     case log_R: case log_q: case exp_log: case q_euler: case R_euler: return 3;
     case aa_q: case aa_R: case aa_aa: return 4;
     case pairs_q: return 10;
+    case dav_q: return 4;
+    case q_dav: return 3;
+    case slerp_kf: return 4 * kf_times;
+    case spline_kf: return 4 * kf_times + kf_coefficients;
   }
   return 0;
 }
@@ -197,6 +228,30 @@ std::vector<double> run_native(Route route, const Sequence* seq, const std::vect
     case orthonormal:
       good = ok(rotcalc::from_matrices(x, n, 0.0, true, q.data(), nullptr), route);
       rotcalc::to_matrices(q.data(), n, o);
+      break;
+    case dav_q:
+      good = ok(rotcalc::from_davenport(davenport_axes_table[seq->axes[0]], seq->intrinsic, x, n, 1.0, o), route);
+      break;
+    case q_dav:
+      good = ok(rotcalc::from_quaternions(x, n, true, q.data()), route);
+      good = good && ok(rotcalc::to_davenport(davenport_axes_table[seq->axes[0]], seq->intrinsic, q.data(), n, 1.0, o, nullptr), route);
+      break;
+    case slerp_kf:
+    case spline_kf:
+      for (std::size_t i = 0; i < n && good; ++i) {
+        const double* p = x + kf_input * i;
+        const double *times = p, *keys = p + kf_keys, *t = p + 5 * kf_keys;
+        double* r = o + output_size(route) * i;
+        if (route == slerp_kf) {
+          double rv[3 * (kf_keys - 1)];
+          rotcalc::segment_rotation_vectors(keys, kf_keys, rv);
+          good = ok(rotcalc::keyframe_slerp(times, keys, rv, kf_keys, t, kf_times, r), route);
+        } else {
+          double* c = r + 4 * kf_times;
+          good = ok(rotcalc::spline_coefficients(times, keys, kf_keys, c), route) &&
+                 ok(rotcalc::spline_evaluate(times, keys, c, kf_keys, t, kf_times, 0, r), route);
+        }
+      }
       break;
   }
   if (!good) std::fill(out.begin(), out.end(), NAN);
@@ -330,6 +385,7 @@ std::vector<double> run_eigen(Route route, const Sequence* seq, const std::vecto
   using Eigen::AngleAxisd;
   using Eigen::Quaterniond;
   const int is = input_size(route), os = output_size(route);
+  if (route >= dav_q) return {};  // Eigen has no Davenport angles or keyframe interpolation
   std::vector<double> out(n * os, NAN);
   for (std::size_t i = 0; i < n; ++i) {
     const double* x = in.data() + is * i;
@@ -809,6 +865,137 @@ void evaluate_E(Report& report, Wasm* wasm, int which, const Sequence& s, std::s
   }
 }
 
+// V families: Davenport angles about the tilted axes of davenport_axes_table,
+// both orders. V1 generic angles; V2 the middle angle 10^U(-16,-6) from a
+// value where n3 (turned) meets +-n1: gimbal lock's neighbourhood. The
+// reference composes the three turns in quad about the axes normalised in
+// quad (R = R3 R2 R1 extrinsic, R1 R2 R3 intrinsic); q -> Davenport is
+// measured as Euler's "rotation" is: its angles composed back in quad.
+Quat davenport_q(int set, bool intrinsic, const double a[3]) {
+  Quat q[3];
+  for (int k = 0; k < 3; ++k) {
+    const double* n = davenport_axes_table[set] + 3 * k;
+    q[k] = from_angle_axis(quad(a[k]), unit(Vec{n[0], n[1], n[2]}));
+  }
+  return intrinsic ? multiply(multiply(q[0], q[1]), q[2]) : multiply(multiply(q[2], q[1]), q[0]);
+}
+
+void evaluate_V(Report& report, Wasm* wasm, int which, std::size_t n, Rng& rng) {
+  const std::string fam = "V" + std::to_string(which);
+  for (int set = 0; set < davenport_sets; ++set)
+    for (int intrinsic = 0; intrinsic < 2; ++intrinsic) {
+      const double* t = davenport_axes_table[set];
+      const Vec n1 = unit(Vec{t[0], t[1], t[2]}), n2 = unit(Vec{t[3], t[4], t[5]}), n3 = unit(Vec{t[6], t[7], t[8]});
+      const Vec c{n1[1] * n2[2] - n1[2] * n2[1], n1[2] * n2[0] - n1[0] * n2[2], n1[0] * n2[1] - n1[1] * n2[0]};
+      const quad lambda = atan2q(n3[0] * c[0] + n3[1] * c[1] + n3[2] * c[2], n3[0] * n1[0] + n3[1] * n1[1] + n3[2] * n1[2]);
+      const Sequence s{{set, 0, 0}, intrinsic == 1, "davenport"};
+      std::vector<double> angles, qin;
+      std::vector<Quat> qref;
+      for (std::size_t i = 0; i < n; ++i) {
+        double b = rng.uniform(-M_PI, M_PI);
+        if (which == 2) {
+          const quad d = quad(std::pow(10.0, rng.uniform(-16.0, -6.0)));
+          const int k = static_cast<int>(rng.uniform(0.0, 4.0));
+          const quad sing = (k & 1 ? -lambda : lambda) + (k & 2 ? pi_q : quad(0));
+          b = to_d(rng.uniform(0.0, 1.0) < 0.5 ? sing - d : sing + d);
+        }
+        const double a[3] = {rng.uniform(-M_PI, M_PI), b, rng.uniform(-M_PI, M_PI)};
+        const Quat q = davenport_q(set, intrinsic == 1, a);
+        angles.insert(angles.end(), a, a + 3);
+        for (quad x : {q.w, q.x, q.y, q.z}) qin.push_back(to_d(x));
+        qref.push_back(q);
+      }
+      Runner runner{wasm, {}};
+      auto add = [&](const char* conv, int impl, double value) {
+        report.row(conv, "rotation", fam, 8.0).stat[impl].add(value);
+      };
+      runner.run(dav_q, &s, angles, n);
+      for (int impl = 0; impl < impls; ++impl)
+        for (std::size_t i = 0; i < n; ++i)
+          if (const double* o = runner.out(impl, dav_q, i))
+            add("Davenport -> q (tilted axes)", impl, rotation_error(qref[i], quat(o)) / eps);
+      runner.run(q_dav, &s, qin, n);
+      for (int impl = 0; impl < impls; ++impl)
+        for (std::size_t i = 0; i < n; ++i)
+          if (const double* o = runner.out(impl, q_dav, i))
+            add("q -> Davenport (tilted axes)", impl, rotation_error(qref[i], davenport_q(set, intrinsic == 1, o)) / eps);
+    }
+}
+
+// K1: keyframe problems of kf_keys random rotations at increasing times
+// (steps U(0.1, 2)), evaluated at the first, middle and last key times and
+// at kf_times - 3 uniform times. Slerp's reference is its definition in
+// quad: q(t) = q_k exp(a log(q_k^-1 q_k+1)), a = (t - t_k)/dt_k. The
+// spline's rotation outputs are checked against q_k exp(p_k(t - t_k))
+// evaluated in quad from the implementation's own cubic coefficients (the
+// coefficients come from an iterated solve, which is compared with SciPy's
+// numbers in tests/node/keyframes.test.mjs, not here).
+Quat quat_exp(const Vec& r) {
+  const quad theta = norm(r);
+  if (theta == 0) return {};
+  return from_angle_axis(theta, {r[0] / theta, r[1] / theta, r[2] / theta});
+}
+Vec quat_log(Quat p) {  // the rotation vector of unit p, |r| <= pi
+  if (p.w < 0) p = {-p.w, -p.x, -p.y, -p.z};
+  const quad v = sqrtq(p.x * p.x + p.y * p.y + p.z * p.z);
+  if (v == 0) return {0, 0, 0};
+  const quad theta = 2 * atan2q(v, p.w);
+  return {theta * p.x / v, theta * p.y / v, theta * p.z / v};
+}
+Quat unit_q(const double* p) {
+  const quad l = sqrtq(quad(p[0]) * p[0] + quad(p[1]) * p[1] + quad(p[2]) * p[2] + quad(p[3]) * p[3]);
+  return {p[0] / l, p[1] / l, p[2] / l, p[3] / l};
+}
+
+void evaluate_K(Report& report, Wasm* wasm, std::size_t n, Rng& rng) {
+  std::vector<double> in;
+  in.reserve(kf_input * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double times[kf_keys], t[kf_times];
+    times[0] = rng.uniform(-1.0, 1.0);
+    for (int k = 1; k < kf_keys; ++k) times[k] = times[k - 1] + rng.uniform(0.1, 2.0);
+    in.insert(in.end(), times, times + kf_keys);
+    for (int k = 0; k < kf_keys; ++k) {
+      Quat q{rng.normal(), rng.normal(), rng.normal(), rng.normal()};
+      const quad l = sqrtq(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+      for (quad x : {q.w, q.x, q.y, q.z}) in.push_back(to_d(x / l));
+    }
+    t[0] = times[0], t[1] = times[kf_keys / 2], t[2] = times[kf_keys - 1];
+    for (int k = 3; k < kf_times; ++k) t[k] = rng.uniform(times[0], times[kf_keys - 1]);
+    in.insert(in.end(), t, t + kf_times);
+  }
+  Runner runner{wasm, {}};
+  for (Route route : {slerp_kf, spline_kf}) {
+    runner.run(route, nullptr, in, n);
+    for (int impl = 0; impl < impls; ++impl)
+      for (std::size_t i = 0; i < n; ++i) {
+        const double* o = runner.out(impl, route, i);
+        if (!o) continue;
+        const double* p = in.data() + kf_input * i;
+        const double *times = p, *t = p + 5 * kf_keys;
+        for (int j = 0; j < kf_times; ++j) {
+          int k = 0;
+          while (k + 2 < kf_keys && t[j] >= times[k + 1]) ++k;
+          const Quat qk = unit_q(p + kf_keys + 4 * k);
+          const quad s = quad(t[j]) - times[k];
+          Vec r;
+          if (route == slerp_kf) {
+            const Quat next = unit_q(p + kf_keys + 4 * (k + 1));
+            const Vec rk = quat_log(multiply(Quat{qk.w, -qk.x, -qk.y, -qk.z}, next));
+            const quad a = s / (quad(times[k + 1]) - times[k]);
+            r = {a * rk[0], a * rk[1], a * rk[2]};
+          } else {
+            const double* c = o + 4 * kf_times + 9 * k;
+            for (int d = 0; d < 3; ++d) r[d] = ((quad(c[d]) * s + c[3 + d]) * s + c[6 + d]) * s;
+          }
+          const double e = rotation_error(multiply(qk, quat_exp(r)), quat(o + 4 * j)) / eps;
+          report.row(route == slerp_kf ? "Slerp.at(t) -> q" : "RotationSpline.at(t) -> q", "rotation", "K1", 8.0)
+              .stat[impl].add(e);
+        }
+      }
+  }
+}
+
 // M1: rotations plus N(0, sigma^2) noise per entry, sigma = 10^U(-12, -2).
 void evaluate_M(Report& report, Wasm* wasm, std::size_t n, Rng& rng) {
   std::vector<double> M;
@@ -1023,6 +1210,9 @@ int run_report(int argc, char** argv) {
         evaluate_E(r, wasm, f, s, euler_samples, g, per_sequence.at(s.name));
       });
   tasks.push_back([&](Report& r, Rng& g) { evaluate_M(r, wasm, samples, g); });
+  for (int f = 1; f <= 2; ++f)  // 6 axis sets and orders: samples / 6 each
+    tasks.push_back([&, f](Report& r, Rng& g) { evaluate_V(r, wasm, f, std::max<std::size_t>(1, samples / 6), g); });
+  tasks.push_back([&](Report& r, Rng& g) { evaluate_K(r, wasm, std::max<std::size_t>(1, samples / kf_times), g); });
 
   std::vector<Report> partial(tasks.size());
   std::atomic<std::size_t> next{0};
@@ -1045,7 +1235,9 @@ int run_report(int argc, char** argv) {
               samples, d5, euler_samples, 24 * euler_samples, samples);
   std::printf("families: D1 theta~U(0,pi); D2 theta=10^U(-16,-8); D3 pi-theta=10^U(-16,-8); D4 theta=fl(pi);\n"
               "  D5 exact cases; E1 generic triples; E2 middle angle 10^U(-16,-6) from singular; E3 singular\n"
-              "  (0, fl(pi), +-fl(pi/2)); M1 rotation + N(0,s^2) noise, s=10^U(-12,-2). Axes uniform on the sphere.\n");
+              "  (0, fl(pi), +-fl(pi/2)); M1 rotation + N(0,s^2) noise, s=10^U(-12,-2). Axes uniform on the sphere.\n"
+              "  V1 Davenport angles about 3 tilted axis sets, both orders; V2 the middle angle 10^U(-16,-6) from\n"
+              "  gimbal lock; K1 keyframe problems (5 keys, 8 times each; the spline against its own cubic in quad).\n");
   std::printf("columns: worst and median; NaN:p%% = NaN in p%% of the samples (median of the rest); - = no such routine\n");
   std::printf("WASM: %s\n\n", wasm ? "dist/rotcalc_wasm.mjs through its batch bindings (tests/accuracy/wasm.mjs)"
                                    : "not run (--wasm not given)");

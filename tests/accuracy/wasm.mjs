@@ -20,6 +20,36 @@ const chunk = Math.floor(region / 10); // the largest layout is 10 doubles
 const A = scratch, B = scratch + region * 8, C = scratch + 2 * region * 8;
 
 const tolerance = 1e-6; // the facade's default for fromMatrix
+// Davenport axes by index, as davenport_axes_table in accuracy.cpp.
+const DAVENPORT = [
+  [1, 1, 0, 0, 0, 1, 1, -1, 0],
+  [1, 2, 3, 3, 0, -1, 1, 5, 3],
+  [1, 2, 3, 3, 0, -1, 1, 2, 3],
+];
+const axesAt = B; // the axes are written at the start of region B, before each Davenport call
+function davenport(s) {
+  m.HEAPF64.set(DAVENPORT[s[0]], axesAt / 8);
+  return axesAt;
+}
+// A keyframe problem (as accuracy.cpp): 5 times, 5 quaternions, 8 times.
+const KEYS = 5, TIMES = 8, KF_IN = KEYS + 4 * KEYS + TIMES, KF_COEFF = 9 * (KEYS - 1);
+function keyframes(n, spline) {
+  const outSize = 4 * TIMES + (spline ? KF_COEFF : 0);
+  for (let i = 0; i < n; ++i) {
+    const p = A + 8 * KF_IN * i, times = p, keys = p + 8 * KEYS, t = p + 8 * 5 * KEYS;
+    const o = C + 8 * outSize * i;
+    let status;
+    if (spline) {
+      const c = o + 8 * 4 * TIMES;
+      status = m.spline_coefficients(times, keys, KEYS, c) || m.spline_evaluate(times, keys, c, KEYS, t, TIMES, 0, o);
+    } else {
+      m.segment_rotation_vectors(keys, KEYS, B);
+      status = m.keyframe_slerp(times, keys, B, KEYS, t, TIMES, o);
+    }
+    if (status) return status;
+  }
+  return 0;
+}
 // route id -> [input size, output size, (n, seq) => status]; ids as in accuracy.cpp.
 const routes = {
   1: [9, 4, (n) => m.from_matrices(A, n, tolerance, false, C, 0)],
@@ -42,6 +72,11 @@ const routes = {
     (m.to_euler(s[0], s[1], s[2], s[3], B, n, 1, C, 0), 0)],
   16: [9, 9, (n) => m.from_matrices(A, n, 0, true, B, 0) || (m.to_matrices(B, n, C), 0)],
   17: [4, 9, (n) => m.convert(0, A, n, 1, true, 1, tolerance, false, C)],
+  18: [3, 4, (n, s) => m.from_davenport(davenport(s), s[3], A, n, 1, C)],
+  19: [4, 3, (n, s) => m.from_quaternions(A, n, true, B + 8 * 16) ||
+    m.to_davenport(davenport(s), s[3], B + 8 * 16, n, 1, C, 0)],
+  20: [KF_IN, 4 * TIMES, (n) => keyframes(n, false)],
+  21: [KF_IN, 4 * TIMES + KF_COEFF, (n) => keyframes(n, true)],
 };
 
 // Buffered exact-length reads from stdin.
@@ -95,8 +130,11 @@ for (;;) {
   const output = new Float64Array(n * outSize);
   const seq = [a0, a1, a2, intrinsic === 1];
   let status = 0;
-  for (let start = 0; start < n && status === 0; start += chunk) {
-    const k = Math.min(chunk, n - start);
+  // Elements per pass: a region holds a pass's inputs, outputs or (region B,
+  // after 16 doubles of Davenport axes) quaternions; keyframe problems are larger than 10.
+  const per = Math.min(chunk, Math.floor((region - 16) / Math.max(inSize, outSize)));
+  for (let start = 0; start < n && status === 0; start += per) {
+    const k = Math.min(per, n - start);
     m.HEAPF64.set(input.subarray(start * inSize, (start + k) * inSize), A / 8);
     status = run(k, seq);
     output.set(m.HEAPF64.subarray(C / 8, C / 8 + k * outSize), start * outSize);

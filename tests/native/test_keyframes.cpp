@@ -6,6 +6,7 @@
 // tests/node/keyframes.test.mjs, which runs SciPy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -174,6 +175,38 @@ TEST(Keyframes, TwoKeyframesGiveTheSlerp) {
     const std::vector<double> w = s.at(t, 1);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(w[i], r[i] / 2.0, 1e-15);
   }
+}
+
+TEST(Keyframes, TheSplineEvaluatesItsCubicAsIfInTwiceThePrecision) {
+  // Close keyframes far apart in rotation give large rates, whose cubic
+  // terms cancel to a much smaller p (here |terms| ~ 400, |p| up to 10):
+  // plain Horner in double is off by up to 13 eps |p| there. The spline's
+  // rotation must be q_k exp(p) with p the cubic evaluated in long double
+  // (64-bit significand) and rounded, to an ulp or two of |p|.
+  double worst = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const Spline sp({0.0, 0.05, 0.9, 0.95, 2.0, 2.02}, random_keyframes(6, seed));
+    for (int j = 0; j <= 200; ++j) {
+      const double t = 2.02 * j / 200.0;
+      const std::size_t k = segment_of(sp.times.data(), sp.times.size(), t);
+      const long double s = static_cast<long double>(t - sp.times[k]);
+      const double* c = sp.c.data() + 9 * k;
+      Vector3 p;
+      for (int d = 0; d < 3; ++d) {
+        const long double v = ((static_cast<long double>(c[d]) * s + c[3 + d]) * s + c[6 + d]) * s;
+        p[d] = static_cast<double>(v);
+      }
+      Quaternion e, r;
+      quaternion_from_rotation_vector(p, e);
+      const double* qk = sp.q.data() + 4 * k;
+      normalize(multiply(Quaternion{qk[0], qk[1], qk[2], qk[3]}, e), r);
+      r = canonical(r);
+      const std::vector<double> got = sp.at(t, 0);
+      const double ref[4] = {r.w, r.x, r.y, r.z};
+      worst = std::max(worst, angle_between_q(got.data(), ref) / (2.220446049250313e-16 * std::max(1.0, p.norm())));
+    }
+  }
+  EXPECT_LE(worst, 2.0);
 }
 
 TEST(Keyframes, NonFiniteTimesAndBadOrdersAreRefused) {
