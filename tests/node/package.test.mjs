@@ -23,11 +23,15 @@ const S = Math.SQRT1_2;
 // angles, rotation groups and reduce add 15.9 KB of .wasm (5.3 KB of it
 // gzipped as base64), 3.8 KB of JS and 1.9 KB of d.ts, CHANGELOG and facade
 // gzipped: 149.6 KB packed, 443.9 KB unpacked; the batch forms of the
-// single-value methods on RotationArray 151.9 KB and 455.5 KB. Shipping the
+// single-value methods on RotationArray 151.9 KB and 455.5 KB; SciPy 1.15's
+// alignVectors, the Davenport/eulerFamily/reduce batch forms, the CLI's
+// davenport target and --group, and their docs 157.2 KB and 475.6 KB
+// (about 1 KB of .wasm, 15 KB of JS and d.ts, 4.5 KB of README and
+// CHANGELOG). Shipping the
 // .wasm beside the module instead of as base64 would free about 15 KB (but
 // needs a loader that Node, browsers and bundlers all resolve).
-const MAX_PACKED = 156 * 1024;
-const MAX_UNPACKED = 468 * 1024; // 455.5 KB now (the CHANGELOG ships too)
+const MAX_PACKED = 160 * 1024;
+const MAX_UNPACKED = 488 * 1024; // 475.6 KB now (the CHANGELOG ships too)
 
 function run(file, cwd = project.app) {
   const r = spawnSync(process.execPath, [file], { cwd, encoding: 'utf8' });
