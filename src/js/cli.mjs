@@ -44,11 +44,12 @@ TARGET (what to print; default all):
   quat, matrix, angle-axis, axis-angle, pairs (both angle-axis pairs), rotvec,
   mrp, rodrigues (none for a half turn), euler:SEQ, all (every representation,
   both angle-axis pairs, euler:ZYX and the input's own sequence),
-  davenport:AXES:ORDER   Davenport angles about three axes, each a letter (x, y, z,
+  davenport:AXES:ORDER
+                      Davenport angles about three axes, each a letter (x, y, z,
                       -x, ...) or a bracketed vector [1,1,0], one after another or
                       separated by ;  ORDER is extrinsic (fixed axes) or intrinsic
-                      (moving axes); consecutive axes orthogonal, e.g.
-                      davenport:zxz:intrinsic or "davenport:[1,1,0];z;[1,-1,0]:extrinsic"
+                      (moving axes); consecutive axes orthogonal. One per run, e.g.
+                      davenport:zxz:intrinsic, "davenport:[1,1,0];z;[1,-1,0]:extrinsic"
 
 options:
   -t, --to TARGET       targets, comma-separated or repeated
