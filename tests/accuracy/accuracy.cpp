@@ -989,8 +989,18 @@ void evaluate_K(Report& report, Wasm* wasm, std::size_t n, Rng& rng) {
             for (int d = 0; d < 3; ++d) r[d] = ((quad(c[d]) * s + c[3 + d]) * s + c[6 + d]) * s;
           }
           const double e = rotation_error(multiply(qk, quat_exp(r)), quat(o + 4 * j)) / eps;
-          report.row(route == slerp_kf ? "Slerp.at(t) -> q" : "RotationSpline.at(t) -> q", "rotation", "K1", 8.0)
-              .stat[impl].add(e);
+          if (route == slerp_kf) {
+            report.row("Slerp.at(t) -> q", "rotation", "K1", 8.0).stat[impl].add(e);
+          } else {
+            // The cubic's p can be far longer than pi where the keyframes
+            // are close and far apart in rotation (large rates): p itself
+            // then carries eps |p| of rounding, which no evaluation avoids.
+            // The target is on the error in units of max(1, |p|), as
+            // Euler's outer angles are judged by their conditioning.
+            const double len = std::max(1.0, to_d(norm(r)));
+            report.row("RotationSpline.at(t) -> q", "rotation", "K1", none()).stat[impl].add(e);
+            report.row("RotationSpline.at(t) -> q", "rotation / max(1, |p|)", "K1", 8.0).stat[impl].add(e / len);
+          }
         }
       }
   }
@@ -1237,7 +1247,8 @@ int run_report(int argc, char** argv) {
               "  D5 exact cases; E1 generic triples; E2 middle angle 10^U(-16,-6) from singular; E3 singular\n"
               "  (0, fl(pi), +-fl(pi/2)); M1 rotation + N(0,s^2) noise, s=10^U(-12,-2). Axes uniform on the sphere.\n"
               "  V1 Davenport angles about 3 tilted axis sets, both orders; V2 the middle angle 10^U(-16,-6) from\n"
-              "  gimbal lock; K1 keyframe problems (5 keys, 8 times each; the spline against its own cubic in quad).\n");
+              "  gimbal lock; K1 keyframe problems (5 keys, 8 times each; the spline against its own cubic in quad,\n"
+              "  its target in units of max(1, |p|), p the cubic's rotation vector).\n");
   std::printf("columns: worst and median; NaN:p%% = NaN in p%% of the samples (median of the rest); - = no such routine\n");
   std::printf("WASM: %s\n\n", wasm ? "dist/rotcalc_wasm.mjs through its batch bindings (tests/accuracy/wasm.mjs)"
                                    : "not run (--wasm not given)");
