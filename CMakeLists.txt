@@ -74,6 +74,9 @@ set(ROTCALC_CORE_SOURCES
   src/core/keyframes.cpp
   src/core/davenport.cpp
   src/core/groups.cpp)
+# The spline's compensated Horner (keyframes.cpp) relies on each product and
+# sum being rounded on its own: no fused multiply-add where -march allows one.
+set_source_files_properties(src/core/keyframes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # WASM SIMD for the hand-written f64x2 kernels of batch.cpp (apply and
 # quaternion -> matrix, two per step, enabled per function there) and
 # batch_simd.cpp (convert's other kernels and slerp).

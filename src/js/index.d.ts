@@ -83,6 +83,21 @@ export interface Reduced {
   right: number | null;
 }
 
+/** What RotationArray.reduce returns: one reduced rotation and index pair per rotation. */
+export interface ReducedArray {
+  rotation: RotationArray;
+  left: Uint32Array | null;
+  right: Uint32Array | null;
+}
+
+/** What RotationArray.eulerFamily returns: Rotation.eulerFamily's numbers, n of each. */
+export interface EulerFamilies {
+  gimbalLock: Uint8Array;
+  coefficient: Float64Array;
+  value: Float64Array;
+  middle: Float64Array;
+}
+
 export interface EulerAngles {
   /** First and third in [-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler). */
   angles: Vector3;
@@ -168,14 +183,17 @@ export interface NearestRotation {
 export interface VectorAlignment {
   /** R minimising sum_i w_i ||a_i - R b_i||^2: it maps the b onto the a. Never a reflection. */
   rotation: Rotation;
-  /** sqrt(sum_i w_i ||a_i - R b_i||^2 / sum_i w_i); SciPy's rssd is rmsd * sqrt(sum_i w_i). */
+  /** sqrt(sum_i w_i ||a_i - R b_i||^2 / sum_i w_i), over the pairs of finite weight. */
   rmsd: number;
+  /** SciPy's rssd: sqrt(sum_i w_i ||a_i - R b_i||^2), over the pairs of finite weight. */
+  rssd: number;
   /**
-   * SciPy's sensitivity matrix (align_vectors(..., return_sensitivity=True)). Absent when
-   * the vectors do not determine the rotation: one pair, or all b parallel (R is then the
-   * least-angle rotation taking the b direction onto the a direction).
+   * SciPy's sensitivity matrix (align_vectors(..., return_sensitivity=True)), or null where it
+   * does not exist: one pair, a primary pair (weight Infinity), or all b parallel.
    */
-  sensitivity?: Matrix3;
+  sensitivity: Matrix3 | null;
+  /** false when the vectors leave a turn about one direction free (the least-angle R is taken). */
+  determined: boolean;
 }
 
 /** One rotation, immutable; holds its canonical unit quaternion. Nothing to free. */
@@ -206,7 +224,7 @@ export declare class Rotation {
   static fromFrameAxes(axes: FrameAxes, options?: DegreesOption): NearestRotation;
   /** Weighted chordal L2 mean (top eigenvector of sum w_i q_i q_i^T). Empty input, bad or all-zero weights -> error. */
   static mean(rotations: readonly Rotation[], weights?: NumberList | null): Rotation;
-  /** The rotation best mapping the vectors b onto the vectors a (Kabsch/Wahba), as SciPy's align_vectors(a, b). */
+  /** The rotation best mapping the vectors b onto the vectors a (Kabsch/Wahba), as SciPy 1.15's align_vectors(a, b); one weight may be Infinity (a primary pair, aligned exactly). */
   static alignVectors(a: ArrayLike<NumberList>, b: ArrayLike<NumberList>, weights?: NumberList | null): VectorAlignment;
   /** One Haar-uniform random rotation; seed: an integer in [0, 2^53 - 1] for a reproducible result. */
   static random(count?: undefined | null, seed?: number): Rotation;
@@ -286,7 +304,9 @@ export declare class RotationArray {
   /** e: 3 numbers per rotation, the Euler vector theta * v. */
   static fromRotationVectors(e: BatchInput, options?: DegreesOption): RotationArray;
   /** angles: one number per letter of seq (1 to 3) per rotation, in its order. */
-  static fromEuler(seq: EulerSequence, angles: NumberList, options?: DegreesOption): RotationArray;
+  static fromEuler(seq: EulerSequence, angles: BatchInput, options?: DegreesOption): RotationArray;
+  /** 3 Davenport angles per rotation about the same axes, as Rotation.fromDavenport. */
+  static fromDavenport(axes: readonly NumberList[], order: DavenportOrder, angles: BatchInput, options?: DegreesOption): RotationArray;
   static fromRotations(rotations: readonly Rotation[]): RotationArray;
   /** angle, x, y, z per rotation (the axis any non-zero length), as Rotation.fromAngleAxis. */
   static fromAngleAxis(angleAxis: BatchInput, options?: DegreesOption): RotationArray;
@@ -318,6 +338,13 @@ export declare class RotationArray {
   /** 3 angles per rotation in the order of seq, ranges as Rotation.toEuler (no gimbal-lock flags). */
   toEuler<O extends BatchOut = Float64Array>(seq: EulerSequence, out?: O): O;
   toEuler<O extends BatchOut = Float64Array>(seq: EulerSequence, options?: DegreesOption, out?: O): O;
+  /** 3 Davenport angles per rotation, ranges as Rotation.toDavenport (no gimbal-lock flags). */
+  toDavenport<O extends BatchOut = Float64Array>(axes: readonly NumberList[], order: DavenportOrder, out?: O): O;
+  toDavenport<O extends BatchOut = Float64Array>(axes: readonly NumberList[], order: DavenportOrder, options?: DegreesOption, out?: O): O;
+  /** Rotation.eulerFamily per rotation; fixed is 'sum' where coefficient > 0. */
+  eulerFamily(seq: EulerSequence, options?: DegreesOption): EulerFamilies;
+  /** Rotation.reduce per rotation: indices into left and right (null for a side left out). */
+  reduce(options?: { left?: RotationArray | Rotation; right?: RotationArray | Rotation }): ReducedArray;
 
   /**
    * Rotated vectors, 3 numbers each: 3N numbers, rotation i applied to vector i;

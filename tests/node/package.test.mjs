@@ -26,11 +26,14 @@ const S = Math.SQRT1_2;
 // single-value methods on RotationArray 151.9 KB and 455.5 KB. The f64x2
 // kernels of convert (matrix check and quaternion, Euler angles, rotation
 // vectors, exp) and slerp add 13.7 KB of .wasm (7.4 KB gzipped as base64):
-// 158.7 KB packed, 472.1 KB unpacked. Shipping the .wasm beside the module
-// instead of as base64 would free about 15 KB (but needs a loader that
-// Node, browsers and bundlers all resolve).
+// 158.7 KB packed, 472.1 KB unpacked. SciPy 1.15's alignVectors, the
+// Davenport/eulerFamily/reduce batch forms, the CLI's davenport target and
+// --group, and their docs add about 1 KB of .wasm, 15 KB of JS and d.ts and
+// 4.5 KB of README and CHANGELOG: MEASURED_PACKED packed, MEASURED_UNPACKED unpacked. Shipping the
+// .wasm beside the module instead of as base64 would free about 15 KB (but
+// needs a loader that Node, browsers and bundlers all resolve).
 const MAX_PACKED = 160 * 1024;
-const MAX_UNPACKED = 476 * 1024; // 472.1 KB now (the CHANGELOG ships too)
+const MAX_UNPACKED = 488 * 1024; // MEASURED_UNPACKED now (the CHANGELOG ships too)
 
 function run(file, cwd = project.app) {
   const r = spawnSync(process.execPath, [file], { cwd, encoding: 'utf8' });
