@@ -29,11 +29,11 @@ const S = Math.SQRT1_2;
 // 158.7 KB packed, 472.1 KB unpacked. SciPy 1.15's alignVectors, the
 // Davenport/eulerFamily/reduce batch forms, the CLI's davenport target and
 // --group, and their docs add about 1 KB of .wasm, 15 KB of JS and d.ts and
-// 4.5 KB of README and CHANGELOG: MEASURED_PACKED packed, MEASURED_UNPACKED unpacked. Shipping the
+// 4.5 KB of README and CHANGELOG: 165.4 KB packed, 496.6 KB unpacked. Shipping the
 // .wasm beside the module instead of as base64 would free about 15 KB (but
 // needs a loader that Node, browsers and bundlers all resolve).
-const MAX_PACKED = 160 * 1024;
-const MAX_UNPACKED = 488 * 1024; // MEASURED_UNPACKED now (the CHANGELOG ships too)
+const MAX_PACKED = 168 * 1024;
+const MAX_UNPACKED = 504 * 1024; // 496.6 KB now (the CHANGELOG ships too)
 
 function run(file, cwd = project.app) {
   const r = spawnSync(process.execPath, [file], { cwd, encoding: 'utf8' });
