@@ -467,6 +467,10 @@ export class RotationArray {
       what = count === 1 ? 'angle' : 'angle pair';
       const data = flat(where, 'angles', angles, count, what);
       const n = data.length / count;
+      // Named here, in the caller's layout: the core sees the completed
+      // triples, whose indices and added zeros are not the caller's.
+      const j = data.findIndex((x) => !Number.isFinite(x));
+      if (j >= 0) throw elementError(where, 'angles', what, data, count, Math.floor(j / count), internal.Status.non_finite);
       input = new Float64Array(3 * n);
       for (let i = 0; i < n; ++i) for (let k = 0; k < count; ++k) input[3 * i + k] = data[count * i + k];
     }

@@ -280,3 +280,12 @@ test('convert: each kind names its element in a message; the default tolerance r
   assert.throws(() => convert('matrix', off, 'quaternion'), /convert: matrix 0 \(input\[0\.\.8\]\) is not a rotation matrix/);
   assert.equal(convert('matrix', off, 'quaternion', { orthonormalize: true }).length, 4);
 });
+
+test('one- and two-axis Euler sequences name a bad angle in the caller\'s layout, not the completed triples', () => {
+  assert.throws(() => RotationArray.fromEuler('ZY', [1, 2, NaN, 4]), (e) => e instanceof RangeError &&
+    e.message === 'RotationArray.fromEuler: angle pair 1 (angles[2..3]): angles[2] must be a finite number, got NaN in [NaN, 4]');
+  assert.throws(() => RotationArray.fromEuler('x', [1, Infinity]), (e) => e instanceof RangeError &&
+    e.message === 'RotationArray.fromEuler: angle 1 (angles[1..1]): angles[1] must be a finite number, got Infinity in [Infinity]');
+  assert.throws(() => RotationArray.fromEuler('xyz', [0, 0, 0, 0, -Infinity, 0]), (e) => e instanceof RangeError &&
+    e.message === 'RotationArray.fromEuler: angle triple 1 (angles[3..5]): angles[4] must be a finite number, got -Infinity in [0, -Infinity, 0]');
+});
