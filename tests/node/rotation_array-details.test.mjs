@@ -289,3 +289,9 @@ test('one- and two-axis Euler sequences name a bad angle in the caller\'s layout
   assert.throws(() => RotationArray.fromEuler('xyz', [0, 0, 0, 0, -Infinity, 0]), (e) => e instanceof RangeError &&
     e.message === 'RotationArray.fromEuler: angle triple 1 (angles[3..5]): angles[4] must be a finite number, got -Infinity in [0, -Infinity, 0]');
 });
+
+test('concat copies every element of each RotationArray, in order', () => {
+  const two = RotationArray.fromQuaternions([...QZ, ...HX]);
+  const all = RotationArray.concat([two, Rotation.identity(), two]);
+  assert.deepEqual(round(all.toQuaternions()), round([...QZ, ...HX, 1, 0, 0, 0, ...QZ, ...HX]));
+});
