@@ -71,16 +71,16 @@ function rodrigues(e) {
 // 120 degrees about (1, 1, 1)/sqrt 3: x -> y, y -> z, z -> x.
 const CYCLE = { q: [0.5, 0.5, 0.5, 0.5], R: [[0, 0, 1], [1, 0, 0], [0, 1, 0]], angle: (2 * Math.PI) / 3, axis: [1, 1, 1].map((x) => x / Math.sqrt(3)) };
 
-// ------------------------------------------------------------ the issue's four commands, exactly as written
+// ------------------------------------------------------------ the four commands the CLI was specified with, exactly as written
 
-test('issue example 1: quaternion to ZYX Euler angles in degrees', () => {
+test('example 1: quaternion to ZYX Euler angles in degrees', () => {
   const r = shell('rotcalc quat 0.7071068 0 0 0.7071068 --to euler:ZYX --degrees');
   assert.equal(r.status, 0, r.stderr);
   // 90 degrees about z: yaw 90, pitch 0, roll 0.
   assert.equal(r.stdout, 'euler ZYX (intrinsic, deg)  90  0  0\n');
 });
 
-test('issue example 2: a matrix to every representation, with both angle-axis pairs', () => {
+test('example 2: a matrix to every representation, with both angle-axis pairs', () => {
   const r = shell('rotcalc matrix "[[0,-1,0],[1,0,0],[0,0,1]]" --to all');
   assert.equal(r.status, 0, r.stderr);
   // 90 degrees about z, at 10 significant digits: sqrt(1/2) = 0.7071067812, pi/2 = 1.570796327.
@@ -99,7 +99,7 @@ test('issue example 2: a matrix to every representation, with both angle-axis pa
   ].join('\n'));
 });
 
-test('issue example 3: extrinsic xyz degrees to a scalar-last quaternion as JSON', () => {
+test('example 3: extrinsic xyz degrees to a scalar-last quaternion as JSON', () => {
   const r = shell('rotcalc euler:xyz 10 20 30 --degrees --to quat --scalar-last --json');
   assert.equal(r.status, 0, r.stderr);
   // Extrinsic x then y then z: q = qz(30) qy(20) qx(10), printed [x, y, z, w].
@@ -109,7 +109,7 @@ test('issue example 3: extrinsic xyz degrees to a scalar-last quaternion as JSON
   assertClose(out.xyzw, [x, y, z, w], 2e-16);
 });
 
-test('issue example 4: rotation vectors on stdin to matrices as CSV', () => {
+test('example 4: rotation vectors on stdin to matrices as CSV', () => {
   const r = shell("printf '0 0 1.5708\\n0.1 0.2 0.3\\n' | rotcalc rotvec - --to matrix --format csv");
   assert.equal(r.status, 0, r.stderr);
   const rows = csvRows(r.stdout);
