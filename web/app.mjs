@@ -1088,6 +1088,10 @@ async function main() {
   document.documentElement.classList.remove('from-link');
   wire();
   lastHash = location.hash;
+  // The paste box is a real control from the first frame (its look-alike
+  // would need its rows): text pasted before the script started is read now.
+  const paste = $('#paste-text');
+  if (prerendered && paste.value !== paste.defaultValue) paste.dispatchEvent(new Event('input', { bubbles: true }));
 
   // The rest is not needed to show the numbers. In the built page all of the
   // above runs in the task that parsed the page, before its first layout:

@@ -116,6 +116,25 @@ test('the first frame holds look-alikes of the fields; once started, each is its
   }
 });
 
+test('text pasted before the script has started is read once it starts', async () => {
+  const context = await env.browser.newContext();
+  try {
+    const page = await context.newPage();
+    // Pasted as soon as the document is parsed, before the first frame (the
+    // script starts after it): 90 degrees about z.
+    await page.addInitScript(() => {
+      document.addEventListener('DOMContentLoaded', () => { document.querySelector('#paste-text').value = '90°, 0, 0, 1'; });
+    });
+    await page.goto(`${env.url}web/`);
+    await page.waitForSelector('body[data-ready="true"]');
+    await page.waitForFunction(() => document.querySelector('#panel-quaternion input[data-field="q3"]').value === '0.707107');
+    const q = await page.$$eval('#panel-quaternion input[data-field]', (fs) => fs.map((f) => f.value));
+    assert.deepEqual(q, ['0.707107', '0', '0', '0.707107']); // cos 45°, 0, 0, sin 45°
+  } finally {
+    await context.close();
+  }
+});
+
 test('a link shows its own rotation, and hides the prerendered default until then', async () => {
   const context = await env.browser.newContext();
   try {
