@@ -285,3 +285,32 @@ test('the coordinate convention change agrees with Rotation.changeBasis, and a b
   assert.deepEqual(ned([1, 0, 0, 0]), [90, 0, 0]);
   assert.throws(() => createConverter(lib, { frames: { from: 'ros', to: 'mars' } }), /coordinate conventions:.*mars/);
 });
+
+test('angle-axis, MRP and Rodrigues input: hand-derived rows, and every row as the single-value API gives it', () => {
+  // 90 degrees about z (the axis of any length), 180 about x, 0 about y.
+  const aa = 't,angle,ax,ay,az\n0,90,0,0,2\n1,180,1,0,0\n2,0,0,1,0\n';
+  const out = lines(convertBytes(lib, enc(aa), { input: { kind: 'angleAxis', columns: '2-5', degrees: true }, output: { kinds: ['quat', 'matrix'], precision: 6 } }).bytes);
+  assert.deepEqual(out.slice(1).map((l) => l.split(',')), [
+    ['0', '0.707107', '0', '0', '0.707107', '0', '-1', '0', '1', '0', '0', '0', '0', '1'],
+    ['1', '0', '1', '0', '0', '1', '0', '0', '0', '-1', '0', '0', '0', '-1'],
+    ['2', '1', '0', '0', '0', '1', '0', '0', '0', '1', '0', '0', '0', '1'],
+  ]);
+  // MRP p = tan(theta/4) v: (0, 0, tan 22.5 deg) is 90 about z; Rodrigues g = tan(theta/2) v: (0, 0, 1) is 90 about z too.
+  const t = Math.tan(Math.PI / 8);
+  for (const [kind, row] of [['mrp', [0, 0, t]], ['rodrigues', [0, 0, 1]]]) {
+    const o = lines(convertBytes(lib, enc(`${row.join(' ')}\n`), { input: { kind }, output: { kinds: ['quat'], precision: 6 } }).bytes);
+    assert.deepEqual(o, ['0.707107,0,0,0.707107'], kind);
+  }
+  // Random rows: exactly what Rotation.fromAngleAxis / fromMRP / fromRodrigues give, at full digits.
+  const rows = Array.from({ length: 50 }, () => [360 * next() - 180, 2 * next() - 1, 2 * next() - 1, 2 * next() - 1]);
+  const full = lines(convertBytes(lib, enc(rows.map((r) => r.join(',')).join('\n')), { input: { kind: 'angleAxis', degrees: true }, output: { kinds: ['quat'] } }).bytes);
+  rows.forEach((r, i) => assert.deepEqual(full[i].split(',').map(Number), Rotation.fromAngleAxis(r[0], r.slice(1), { degrees: true }).toQuaternion(), `row ${i}`));
+  const small = rows.map((r) => r.slice(1).map((x) => x / 2));
+  for (const [kind, from] of [['mrp', (v) => Rotation.fromMRP(v)], ['rodrigues', (v) => Rotation.fromRodrigues(v)]]) {
+    const got = lines(convertBytes(lib, enc(small.map((r) => r.join(' ')).join('\n')), { input: { kind }, output: { kinds: ['quat'] } }).bytes);
+    small.forEach((r, i) => assert.deepEqual(got[i].split(',').map(Number), from(r).toQuaternion(), `${kind} row ${i}`));
+  }
+  // A zero axis names no rotation: a bad row, with its line.
+  assert.throws(() => convertBytes(lib, enc('90,0,0,0\n'), { input: { kind: 'angleAxis', degrees: true }, output: { kinds: ['quat'] } }),
+    (e) => e instanceof FileError && /line 1/.test(e.message) && /axis/.test(e.message));
+});

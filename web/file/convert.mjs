@@ -38,6 +38,9 @@ export const INPUT_KINDS = {
   matrix: { width: 9, label: 'rotation matrix (row-major)' },
   euler: { width: 3, label: 'Euler angles' },
   rotvec: { width: 3, label: 'rotation vector' },
+  angleAxis: { width: 4, label: 'angle-axis (the angle, then the axis)' },
+  mrp: { width: 3, label: 'modified Rodrigues parameters' },
+  rodrigues: { width: 3, label: 'Rodrigues (Gibbs) vector' },
 };
 export const OUTPUT_KINDS = ['quat', 'matrix', 'rotvec', 'euler'];
 
@@ -317,7 +320,7 @@ export function createConverter(lib, options = {}) {
     if (max >= count) throw new FileError(`column ${max + 1} was chosen for the rotation, but the first row has ${count}`);
     p.first = Math.min(...p.columns);
     p.isRotation = new Set(p.columns);
-    Object.assign(stats, { kind, columns: p.columns.map((c) => (names ? String(names[c]) : c + 1)), seq: kind === 'euler' ? p.seq : null, degrees: kind === 'euler' || kind === 'rotvec' ? p.degrees : null, scalarFirst: kind === 'quaternion' ? p.scalarFirst : null });
+    Object.assign(stats, { kind, columns: p.columns.map((c) => (names ? String(names[c]) : c + 1)), seq: kind === 'euler' ? p.seq : null, degrees: kind === 'euler' || kind === 'rotvec' || kind === 'angleAxis' ? p.degrees : null, scalarFirst: kind === 'quaternion' ? p.scalarFirst : null });
     // The output's columns: the passed-through ones in place, the rotation's replaced at the first one's place.
     const outNames = [];
     for (let c = 0; c < count; ++c) {
@@ -423,6 +426,9 @@ export function createConverter(lib, options = {}) {
       case 'quaternion': return RotationArray.fromQuaternions(flat, { scalarFirst: plan.scalarFirst });
       case 'matrix': return RotationArray.fromMatrices(flat);
       case 'rotvec': return RotationArray.fromRotationVectors(flat, { degrees: o.degrees });
+      case 'angleAxis': return RotationArray.fromAngleAxis(flat, { degrees: o.degrees });
+      case 'mrp': return RotationArray.fromMRP(flat);
+      case 'rodrigues': return RotationArray.fromRodrigues(flat);
       default: return RotationArray.fromEuler(plan.seq, flat, { degrees: o.degrees });
     }
   }
@@ -432,6 +438,9 @@ export function createConverter(lib, options = {}) {
       case 'quaternion': return Rotation.fromQuaternion(v, { scalarFirst: plan.scalarFirst });
       case 'matrix': return Rotation.fromMatrix(v);
       case 'rotvec': return Rotation.fromRotationVector(v, { degrees: plan.degrees });
+      case 'angleAxis': return Rotation.fromAngleAxis(v[0], v.slice(1), { degrees: plan.degrees });
+      case 'mrp': return Rotation.fromMRP(v);
+      case 'rodrigues': return Rotation.fromRodrigues(v);
       default: return Rotation.fromEuler(plan.seq, v, { degrees: plan.degrees });
     }
   }
