@@ -11,7 +11,7 @@
 //
 //   rotcalc_accuracy [--samples N] [--euler-samples N] [--wasm DRIVER.mjs] [--seed S] [--threads T]
 // Exit status: 0 when rotcalc (native and WASM) meets every target of the
-// issue, 1 when one is missed, 2 on a harness error.
+// report it prints, 1 when one is missed, 2 on a harness error.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -656,7 +656,7 @@ PairError pair_error(const double* aa, quad theta, const Vec& v, bool axis_free)
   return {to_d(a) / eps, axis_free ? 0.0 : to_d(sqrtq(d2)) / eps};
 }
 
-// Where the issue asks for the axis to ulps: 1e-6 <= theta <= pi - 1e-6.
+// Where the axis is asked to ulps: 1e-6 <= theta <= pi - 1e-6 (away from the ends, where it is ill-conditioned).
 bool axis_well_conditioned(quad theta) { return theta >= quad(1e-6) && pi_q - theta >= quad(1e-6); }
 
 // ------------------------------------------------------------ evaluation --

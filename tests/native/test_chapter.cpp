@@ -106,7 +106,7 @@ TEST(Chapter, ExactHalfTurnFromMatrixHasTwoAxisPairs) {
   EXPECT_EQ(p.pairs[0].angle, p.pairs[1].angle);
   EXPECT_EQ(p.pairs[0].axis, -p.pairs[1].axis);
   EXPECT_NEAR(std::abs(p.pairs[0].axis.dot(v)), 1.0, 4 * eps);
-  // Either axis sign reproduces R (the regression the issue names).
+  // Either axis sign reproduces R (a half turn's axis once came back with the wrong sign).
   for (int k = 0; k < 2; ++k)
     EXPECT_LE(max_abs(matrix_from_angle_axis(pi, p.pairs[k].axis), R), 8 * eps);
 }

@@ -12,7 +12,7 @@ const rotcalc = runCli;
 const numbers = (line) => line.split(',').map(Number);
 const close = (a, b, tol = 1e-15) => a.length === b.length && a.every((x, i) => Math.abs(x - b[i]) <= tol);
 
-test('the issue\'s example: Unity +90 degrees about up is ROS -90 degrees about z', async () => {
+test('the worked example: Unity +90 degrees about up is ROS -90 degrees about z', async () => {
   const r = await rotcalc(['quat', '0', '0.7071068', '0', '0.7071068', '--scalar-last', '--from-frame', 'unity', '--to-frame', 'ros', '--to', 'quat', '--format', 'csv']);
   assert.equal(r.status, 0, r.stderr);
   // ROS-TCP-Connector: (x, y, z, w) -> (z, -x, y, -w) = (0, 0, 0.7071068, -0.7071068), the same rotation as its negative.

@@ -1,4 +1,4 @@
-// Error paths of the issue-5 API: the right class, a message naming the
+// Error paths of the operations API (compose, inverse, apply, slerp, mean, align...): the right class, a message naming the
 // argument and the value, nothing NaN, and a module that keeps working.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';

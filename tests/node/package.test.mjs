@@ -65,7 +65,7 @@ test('the tarball holds only what users need, within its size budget', (t) => {
   assert.ok(project.unpackedSize <= MAX_UNPACKED, `unpacked size ${project.unpackedSize} exceeds ${MAX_UNPACKED}`);
 });
 
-test('package.json carries the fields the issue asks for, and the versions agree', async () => {
+test('package.json carries the fields a published package needs, and the versions agree', async () => {
   const pkg = JSON.parse(readFileSync(join(project.app, 'node_modules/rotcalc/package.json'), 'utf8'));
   assert.equal(pkg.name, 'rotcalc');
   assert.match(pkg.version, /^\d+\.\d+\.\d+(?:-[\w.]+)?$/);
