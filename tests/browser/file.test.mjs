@@ -320,3 +320,22 @@ test('an empty file and a binary file get clear messages', async () => {
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('angle-axis rows in degrees, chosen as the input kind, convert to quaternions; the status names the kind in words', async () => {
+  const { context, page } = await open();
+  try {
+    await page.waitForFunction(() => document.querySelector('#file-digits').options.length > 1);
+    await page.selectOption('#file-kind', 'angleAxis');
+    await page.check('#file-in-deg');
+    for (const box of await page.$$('input[name="file-out-kind"]')) await box.setChecked((await box.getAttribute('value')) === 'quat');
+    await page.selectOption('#file-digits', '6');
+    // 90 degrees about z (any axis length), 180 about x, 0 about y.
+    await convert(page, 'aa.csv', Buffer.from('90,0,0,2\n180,1,0,0\n0,0,1,0\n'), 'text/csv');
+    assert.equal(await page.textContent('#file-error'), '');
+    assert.match(await page.textContent('#file-status'), /^Converted 3 rows \(CSV; angle-axis, degrees from columns 1, 2, 3, 4\)\./);
+    const { bytes } = await download(page);
+    assert.deepEqual(bytes.toString('utf8').trim().split('\n'), ['0.707107,0,0,0.707107', '0,1,0,0', '1,0,0,0']);
+  } finally {
+    await context.close();
+  }
+});

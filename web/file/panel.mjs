@@ -190,7 +190,7 @@ export function setupFileArea({ frames, onToggle }) {
   const blobEnding = (blob) => ({ 'text/csv': '.csv', 'application/json': '.json', 'application/octet-stream': '.npy' }[blob.type] ?? '');
 
   function describeInput(s) {
-    const kind = { quaternion: `quaternion [${s.scalarFirst ? 'w, x, y, z' : 'x, y, z, w'}]`, matrix: 'rotation matrix', euler: `Euler ${s.seq}`, rotvec: 'rotation vector' }[s.kind] ?? s.kind;
+    const kind = { quaternion: `quaternion [${s.scalarFirst ? 'w, x, y, z' : 'x, y, z, w'}]`, matrix: 'rotation matrix', euler: `Euler ${s.seq}`, rotvec: 'rotation vector', angleAxis: 'angle-axis', mrp: 'modified Rodrigues parameters', rodrigues: 'Rodrigues (Gibbs) vector' }[s.kind] ?? s.kind;
     const unit = s.degrees === null ? '' : s.degrees ? ', degrees' : ', radians';
     const from = { text: s.delimiter === 'whitespace' ? 'text in columns' : s.delimiter === '\t' ? 'TSV' : s.delimiter === ';' ? 'text with semicolons' : 'CSV', npy: '.npy', json: 'JSON' }[s.format];
     return `${from}; ${kind}${unit} from ${s.columns.length === 1 ? `the value ${s.columns[0]}` : `columns ${s.columns.join(', ')}`}`;
