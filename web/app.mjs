@@ -1117,7 +1117,11 @@ async function main() {
       }))],
   });
   ops.reset();
-  extras = setupExtras({ Rotation, readRotation, describe, load, rotation: () => state.rotation, degrees, unit, changed: scheduleHash });
+  extras = setupExtras({
+    Rotation, readRotation, describe, load, degrees, unit, changed: scheduleHash,
+    rotation: () => state.rotation,
+    settings: () => `${state.units} ${state.order} ${state.digits}`,
+  });
   extras.apply(linkedExtras);
   $('#file-card').open = state.file === '1';
   setupFileArea({

@@ -34,7 +34,8 @@ export function readKeyframes(text, readRotation) {
 /**
  * @param {object} page Rotation, readRotation(text, kind) -> { rotation },
  *   describe(rotation), load(rotation), rotation() (the calculator's),
- *   degrees() -> boolean, unit() -> '°' | ' rad', changed() (for the link)
+ *   degrees() -> boolean, unit() -> '°' | ' rad', changed() (for the link),
+ *   settings() -> text that changes with the units, order and digits shown
  */
 export function setupExtras(page) {
   const { Rotation } = page;
@@ -65,7 +66,7 @@ export function setupExtras(page) {
   }
 
   // ------------------------------------------------------------ keyframes
-  const kf = { keys: null, at: null, serial: 0 };
+  const kf = { keys: null, at: null, serial: 0, shownWith: null };
   const kfError = $('#kf-error');
   const slider = $('#kf-t');
   const method = () => document.querySelector('input[name="kf-method"]:checked').value;
@@ -94,6 +95,7 @@ export function setupExtras(page) {
     if (!kf.keys) return;
     const serial = ++kf.serial; // the slider moves faster than answers come
     const t = Number(slider.value);
+    kf.shownWith = page.settings();
     $('#kf-t-value').textContent = `t = ${fmt(t)}`;
     try {
       const result = await call('keyframes', {
@@ -203,10 +205,14 @@ export function setupExtras(page) {
       if ('kf' in s) kfCard.open = s.kf === '1';
       if ('dv' in s) dvCard.open = s.dv === '1';
     },
-    /** The calculator's rotation or the page's units changed. */
+    /**
+     * The calculator's rotation or the page's settings changed: the Davenport
+     * angles follow the rotation; the keyframes only the units, order and
+     * digits they are read and shown with (not every keystroke).
+     */
     update() {
       if (dvCard.open) davenportOfRotation();
-      if (kfCard.open && readKeys()) interpolate();
+      if (kfCard.open && page.settings() !== kf.shownWith && readKeys()) interpolate();
     },
   };
 }
