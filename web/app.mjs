@@ -6,7 +6,7 @@ import { parseExpression, parseNumber, parseNumbers, parseRotationText, signific
 import { angleTexts, display, el, fill, fmt, list, listAngles, listNegated, texts } from './format.mjs';
 import { decodeHash, encodeHash, EXTRAS_KEYS, KINDS } from './hash.mjs';
 import { startAnnouncer } from './announce.mjs';
-import { afterFirstFrame, afterFirstPaint } from './paint.mjs';
+import { afterFirstPaint } from './paint.mjs';
 import { restoreControls } from './controls.mjs';
 import { roving } from './roving.mjs';
 import { setupFileArea } from './file/panel.mjs';
@@ -1093,9 +1093,9 @@ async function main() {
   const paste = $('#paste-text');
   if (prerendered && paste.value !== paste.defaultValue) paste.dispatchEvent(new Event('input', { bubbles: true }));
 
-  // The rest is not needed to show the numbers. In the built page all of the
-  // above runs in the task that parsed the page, before its first layout:
-  // a new task lets the browser lay out and paint the numbers first.
+  // The rest is not needed to show the numbers. Unprerendered (web/ served
+  // as it is), all of the above runs before the first layout: waiting lets
+  // the browser lay out and paint the numbers first.
   await afterFirstPaint();
   const [{ View3D }, explain, { setupOperations }, code] = await Promise.all([
     import('./view3d.mjs'), import('./explain.mjs'), import('./operations.mjs'), import('./code.mjs')]);
@@ -1138,9 +1138,11 @@ async function main() {
 
 // Prerendered, the first frame shows the default rotation: a link's own
 // rotation is hidden until computed, never shown wrong. The script then
-// starts once that frame is drawn, so its work does not delay it.
+// starts once that frame is on the screen: started when the frame was made,
+// its work ran beside the frame's raster on this 2-core machine and the
+// frame reached the screen 20-30 ms later (medians of 40 fresh loads).
 if (prerendered && location.hash.length > 1) document.documentElement.classList.add('from-link');
-(prerendered ? afterFirstFrame().then(main) : main()).catch((e) => {
+(prerendered ? afterFirstPaint().then(main) : main()).catch((e) => {
   document.documentElement.classList.remove('from-link'); // the message must be seen
   $('#status').textContent = `The calculator could not start: ${e.message}`;
   console.error(e);

@@ -1,8 +1,9 @@
-// When the first paint has been shown. Work that is not needed to show the
-// numbers (the 3D view, the explanation, the operations, copy as code) waits
-// for it: started earlier, it competed on the main thread and the raster and
-// display threads with the frame it came after, which then reached the screen
-// later (about 50 ms of script between the paint and its presentation here).
+// When the first paint has been shown. The built page's script, and work
+// that is not needed to show the numbers (the 3D view, the explanation, the
+// operations, copy as code), wait for it: started earlier, they competed on
+// the main thread and the raster and display threads with the frame they came
+// after, which then reached the screen later (50-70 ms of script between the
+// paint and its presentation in traces here).
 const FALLBACK_MS = 1000; // no paint timing, or a tab opened in the background
 
 export function afterFirstPaint() {
@@ -23,22 +24,5 @@ export function afterFirstPaint() {
     } catch {
       // No paint timing in this browser: the timer alone.
     }
-  });
-}
-
-/**
- * When the main thread has produced the first frame (its style, layout and
- * paint are done; raster and presentation go on in other threads).
- */
-export function afterFirstFrame() {
-  return new Promise((resolve) => {
-    let done = false;
-    const finish = () => {
-      if (done) return;
-      done = true;
-      setTimeout(resolve, 0);
-    };
-    setTimeout(finish, FALLBACK_MS); // no frames: a tab opened in the background
-    requestAnimationFrame(finish);
   });
 }
