@@ -45,6 +45,8 @@ function render(value, depth) {
       break;
   }
   if (value === null) return 'null';
+  // A DataView has no length and no elements: shown as [] it would read as empty.
+  if (value instanceof DataView) return `a DataView of ${value.byteLength} bytes`;
   if (ArrayBuffer.isView(value) || Array.isArray(value)) {
     if (depth >= DESCRIBE_DEPTH) return '[...]';
     const n = value.length; // read once: a getter may change it

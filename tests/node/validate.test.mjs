@@ -32,7 +32,7 @@ test('describe shows any value safely and briefly', () => {
 test('vectors: arrays and typed arrays of the right length, never a DataView or array-like object', () => {
   assert.deepEqual(Rotation.fromQuaternion(Float64Array.of(2, 0, 0, 0)).toQuaternion(), [1, 0, 0, 0]);
   assert.deepEqual(Rotation.fromQuaternion(Int8Array.of(0, 0, 0, -3)).toQuaternion(), [0, 0, 0, 1]);
-  assert.throws(() => Rotation.fromQuaternion(new DataView(new ArrayBuffer(32))), TypeError);
+  assert.throws(() => Rotation.fromQuaternion(new DataView(new ArrayBuffer(32))), { name: 'TypeError', message: 'Rotation.fromQuaternion: q must be an array of 4 numbers, got a DataView of 32 bytes' });
   assert.throws(() => Rotation.fromQuaternion({ length: 4, 0: 1, 1: 0, 2: 0, 3: 0 }), /q must be an array of 4 numbers, got \{"0": 1/);
   assert.throws(() => Rotation.fromQuaternion([1, 0, 0, 0, 0]), /q must be an array of 4 numbers, got \[1, 0, 0, 0, 0\]/);
   assert.throws(() => Rotation.fromQuaternion([1, 0, 0, -Infinity]), /q\[3\] must be a finite number, got -Infinity in \[1, 0, 0, -Infinity\]/);
