@@ -1,13 +1,14 @@
 // The prerendered page (scripts/build-page.mjs) holds its text fields and
 // drop-down lists as look-alike elements: <rc-input>, <rc-select> with its
-// <rc-option>s (and <rc-optgroup>s), the control's attributes kept (as data-g-NAME where the name
-// is not id, class or data-*). Real form controls on the first frame cost
+// <rc-option>s (and <rc-optgroup>s); below the fold and in closed areas,
+// every control of any kind (also <rc-textarea>). The control's attributes
+// are kept (as data-g-NAME where the name is not id, class or data-*). Real form controls on the first frame cost
 // that frame more than the rest of the page: their inner trees are styled and
 // laid out, and the browser's form scan runs when parsing ends (measured here,
 // fresh loads, helpers' processes paused: first paint 200 ms with the
 // controls, 132 ms with the look-alikes). The script puts the controls back
 // before anything reads or wires them.
-export const GHOSTS = 'rc-input, rc-select';
+export const GHOSTS = 'rc-input, rc-select, rc-textarea';
 const PREFIX = 'data-g-';
 
 function control(ghost) {
@@ -15,7 +16,7 @@ function control(ghost) {
   for (const { name, value } of ghost.attributes) {
     element.setAttribute(name.startsWith(PREFIX) ? name.slice(PREFIX.length) : name, value);
   }
-  if (ghost.localName === 'rc-option') element.textContent = ghost.textContent;
+  if (ghost.localName === 'rc-option' || ghost.localName === 'rc-textarea') element.textContent = ghost.textContent;
   else if (ghost.localName !== 'rc-input') element.append(...[...ghost.children].map(control)); // options, groups
   return element;
 }

@@ -82,10 +82,17 @@ test('the first frame holds look-alikes of the fields; once started, each is its
       return {
         // (the operations' own fields stay controls: see scripts/build-page.mjs)
         controls: document.querySelectorAll(':is(header, main) :is(input:not([type]), select):not(#ops *)').length,
-        ghosts: [...document.querySelectorAll('rc-input, rc-select')].map((g) => signature(g, g.localName.slice(3))),
+        // Below the fold and in closed areas, no control of any kind: the
+        // first frame's own are the settings' switches and the paste box.
+        others: [...document.querySelectorAll(':is(header, main) :is(input, select, textarea)')].map((f) => f.name || f.id),
+        ghosts: [...document.querySelectorAll('rc-input, rc-select, rc-textarea')].map((g) => signature(g, g.localName.slice(3))),
       };
     }, signature.toString());
     assert.equal(parsed.controls, 0, 'no text field or list is a form control before the script starts');
+    assert.deepEqual(parsed.others, ['units', 'units', 'order', 'order', 'paste-text']);
+    for (const id of ['op-t', 'op-show', 'code-text', 'kf-text', 'kf-t', 'file-input', 'file-skip']) {
+      assert.ok(parsed.ghosts.some((g) => g.includes(` id=${id} `) || g.endsWith(` id=${id}`)), `#${id} is a look-alike`);
+    }
     assert.ok(parsed.ghosts.filter((g) => g.startsWith('input')).length >= 30, parsed.ghosts.join('\n'));
     assert.ok(parsed.ghosts.filter((g) => g.startsWith('select')).length >= 10, parsed.ghosts.join('\n'));
     const page = await on.newPage();
@@ -94,8 +101,8 @@ test('the first frame holds look-alikes of the fields; once started, each is its
     const ready = await page.evaluate((sig) => {
       const signature = eval(sig);
       return {
-        ghosts: document.querySelectorAll('rc-input, rc-select, rc-option').length,
-        controls: [...document.querySelectorAll('input:not([type]), select')].map((f) => signature(f, f.localName)),
+        ghosts: document.querySelectorAll('rc-input, rc-select, rc-option, rc-textarea').length,
+        controls: [...document.querySelectorAll('input, select, textarea')].map((f) => signature(f, f.localName)),
       };
     }, signature.toString());
     assert.equal(ready.ghosts, 0);
