@@ -1,7 +1,12 @@
 // The page's file converter, measured in headless Chromium on localhost:
 //   time    10^6 quaternion rows (CSV, a header and a time stamp column)
 //           -> matrices CSV: from putting the file on the input to the
-//           download link (target <= 3 s), and the worker's own time
+//           download link (target <= 3 s), and the worker's own time. The
+//           link is watched in every frame (waitForFunction polling 'raf'):
+//           Playwright's waitForSelector looks again only every 500 ms
+//           after its first second, which added up to half a second to the
+//           figure. The page's own time, from the input's change event to
+//           the link shown (a MutationObserver), is printed beside it
 //   memory  the peak resident memory of the renderer process that runs the
 //           page and its worker, sampled every 20 ms from /proc, minus its
 //           size before the conversion (target <= 200 MB for the worker);
@@ -121,10 +126,18 @@ for (let run = 0; run < runs; ++run) {
   }, 20);
   if (opts.digits !== 'full') await page.selectOption('#file-digits', opts.digits);
   const cpuBefore = new Map(renderers().map((p) => [p.pid, cpuSeconds(p.pid)]));
+  await page.evaluate(() => {
+    const link = document.querySelector('#file-download');
+    document.querySelector('#file-input').addEventListener('change', () => { window.budgetChange = performance.now(); }, { capture: true, once: true });
+    new MutationObserver((_, observer) => {
+      if (!link.hidden) { window.budgetShown = performance.now(); observer.disconnect(); }
+    }).observe(link, { attributes: true });
+  });
   const t0 = performance.now();
   await page.setInputFiles('#file-input', path);
-  await page.waitForSelector('#file-download:not([hidden]), #file-error:not(:empty)', { timeout: 600000 });
+  await page.waitForFunction(() => !document.querySelector('#file-download').hidden || document.querySelector('#file-error').textContent !== '', null, { timeout: 600000, polling: 'raf' });
   const wall = performance.now() - t0;
+  const inPage = await page.evaluate(() => window.budgetShown - window.budgetChange);
   const cpu = renderers().reduce((sum, p) => sum + cpuSeconds(p.pid) - (cpuBefore.get(p.pid) ?? 0), 0);
   clearInterval(timer);
   await page.waitForTimeout(2000);
@@ -134,7 +147,7 @@ for (let run = 0; run < runs; ++run) {
   if (error) throw new Error(error);
   const rate = await page.textContent('#file-rate');
   const worker = Number(/in (\d+\.\d+) s/.exec(rate)[1]);
-  results.push({ wall, worker, cpu, peakMB: mb(peak), beforeMB: mb(before), browserGrowthMB: mb(browserPeak - browserBefore), status: await page.textContent('#file-status') });
+  results.push({ wall, inPage, worker, cpu, peakMB: mb(peak), beforeMB: mb(before), browserGrowthMB: mb(browserPeak - browserBefore), status: await page.textContent('#file-status') });
   await context.close();
 }
 await client.close();
@@ -143,8 +156,8 @@ server.close();
 const median = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
 console.log(`file: ${rows.toLocaleString('en')} quaternion rows, ${fileMB.toFixed(1)} MB of CSV -> matrices CSV at ${opts.digits === 'full' ? 'full digits' : `${opts.digits} digits`}, ${runs} runs; load average ${os.loadavg().map((x) => x.toFixed(2)).join(', ')} on ${os.cpus().length} cores`);
 for (const r of results) {
-  console.log(`  file on the input -> download link ${(r.wall / 1000).toFixed(2)} s (worker ${r.worker.toFixed(2)} s; renderer CPU ${r.cpu.toFixed(2)} s); renderer RSS ${r.beforeMB.toFixed(0)} MB before, peak ${r.peakMB.toFixed(0)} MB (+${(r.peakMB - r.beforeMB).toFixed(0)} MB); browser process +${r.browserGrowthMB.toFixed(0)} MB`);
+  console.log(`  file on the input -> download link ${(r.wall / 1000).toFixed(2)} s (in the page, change event -> link ${(r.inPage / 1000).toFixed(2)} s; worker ${r.worker.toFixed(2)} s; renderer CPU ${r.cpu.toFixed(2)} s); renderer RSS ${r.beforeMB.toFixed(0)} MB before, peak ${r.peakMB.toFixed(0)} MB (+${(r.peakMB - r.beforeMB).toFixed(0)} MB); browser process +${r.browserGrowthMB.toFixed(0)} MB`);
 }
-console.log(`time, median: ${(median(results.map((r) => r.wall)) / 1000).toFixed(2)} s (target <= 3 s); renderer CPU time, median: ${median(results.map((r) => r.cpu)).toFixed(2)} s (the page and its workers together; the time above also counts waiting for a core)`);
+console.log(`time, median: ${(median(results.map((r) => r.wall)) / 1000).toFixed(2)} s (target <= 3 s; in the page ${(median(results.map((r) => r.inPage)) / 1000).toFixed(2)} s, worker ${median(results.map((r) => r.worker)).toFixed(2)} s); renderer CPU time, median: ${median(results.map((r) => r.cpu)).toFixed(2)} s (the page and its workers together; the time above also counts waiting for a core)`);
 console.log(`renderer growth (page + worker), median: ${median(results.map((r) => r.peakMB - r.beforeMB)).toFixed(0)} MB; peak renderer RSS ${median(results.map((r) => r.peakMB)).toFixed(0)} MB (target: worker <= 200 MB)`);
 console.log(results[0].status);

@@ -39,6 +39,13 @@ async function convert(page, name, buffer, mimeType = 'application/octet-stream'
   await page.waitForFunction(() => !document.querySelector('#file-download').hidden || document.querySelector('#file-error').textContent !== '', null, { timeout: 60000 });
 }
 
+/** Wait until count() is n (a worker's script is fetched a moment after the message that started it); then it must stay n. */
+async function expectFetches(count, n) {
+  for (let k = 0; k < 100 && count() < n; ++k) await new Promise((resolve) => setTimeout(resolve, 50));
+  await new Promise((resolve) => setTimeout(resolve, 200));
+  assert.equal(count(), n, `${count()} fetches of file-worker.js, ${n} expected`);
+}
+
 async function download(page) {
   const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#file-download')]);
   return { name: dl.suggestedFilename(), bytes: readFileSync(await dl.path()) };
@@ -73,8 +80,7 @@ test('the worker is fetched only when the area opens; the link opens it', async 
   await page.waitForTimeout(300);
   assert.deepEqual(requests.filter((u) => /file-worker/.test(u)), []);
   await page.locator('#file-card summary').click();
-  await page.waitForTimeout(300);
-  assert.equal(requests.filter((u) => /file-worker\.js$/.test(u)).length, 1);
+  await expectFetches(() => requests.filter((u) => /file-worker\.js$/.test(u)).length, 2); // the worker, and the second it starts ahead for large files
   await page.waitForFunction(() => /(^#|&)file=1(&|$)/.test(location.hash));
   await context.close();
 });
@@ -241,10 +247,13 @@ test('a file of 10 MB, converted in two halves at once: bad rows in each half ke
   const textBothAgain = `t,qw,qx,qy,qz\n${rows.join('\n')}\n`;
   assert.ok(textBoth.length > 9e6 && textBoth.length < 11e6, 'above the two-worker size');
 
+  // The second worker is started ahead, with the first: two fetches of the script before any file.
+  const fetches = () => requests.filter((u) => /file-worker\.js$/.test(u)).length;
+  await expectFetches(fetches, 2);
   // Stop at the first bad row: the second half's, numbered as a line of the whole file.
   await convert(page, 'second.csv', Buffer.from(textSecond), 'text/csv');
   assert.equal(await page.textContent('#file-error'), `second.csv: line ${lineOf(100000)}: column "qx" is not a finite number: "zero": "100000,1,zero,0,0"`);
-  assert.equal(requests.filter((u) => /file-worker\.js$/.test(u)).length, 2, 'the second half had a worker of its own');
+  await expectFetches(fetches, 3); // the second half had that worker, and a new one waits for the next file
   // With a bad row in each half, the first half's is the first.
   await convert(page, 'both.csv', Buffer.from(textBoth), 'text/csv');
   assert.equal(await page.textContent('#file-error'), `both.csv: line ${lineOf(30000)}: q has zero length and names no rotation: [0, 0, 0, 0]: "30000,0,0,0,0"`);

@@ -26,6 +26,20 @@ const BLOB_BYTES = 4 << 20; // output gathered into one Blob part per 4 MiB
 const PROGRESS_MS = 100;
 const PIECE_BYTES = 1 << 16;
 const SPLIT_BYTES = 8 << 20; // CSV files from this size are converted in two halves at once
+const YIELD_MS = 20;
+
+// A task of its own (a message to itself): the worker's event loop runs its
+// waiting tasks. The stream's reads resolve as microtasks while its next
+// chunk is ready, so without this a conversion never lets a task run: a
+// second worker started from here did not even start until the first had
+// finished its half, and its progress messages waited as long.
+const channel = new MessageChannel();
+const waiting = [];
+channel.port1.onmessage = () => waiting.shift()?.();
+const nextTask = () => new Promise((resolve) => {
+  waiting.push(resolve);
+  channel.port2.postMessage(0);
+});
 
 /**
  * Converts the bytes of `source` (a Blob) with conv, after `prelude` bytes:
@@ -51,7 +65,12 @@ async function run(conv, source, { prelude = null, onChunk = () => {} } = {}) {
   if (prelude) keep(conv.write(prelude));
   const reader = source.stream().getReader();
   let bytes = 0;
+  let yielded = performance.now();
   for (;;) {
+    if (performance.now() - yielded >= YIELD_MS) {
+      await nextTask();
+      yielded = performance.now();
+    }
     const { done, value } = await reader.read();
     if (done) break;
     bytes += value.length;
@@ -92,17 +111,41 @@ async function splitPoint(lib, file, options) {
   return { cut: middle + k + 1, header: start.slice(0, nl + 1) };
 }
 
-/**
- * The second half in a second worker: { worker, bytes, rows, skipped,
- * result (a promise of its last message) }, or null when no worker can start.
- */
-function startPart(module, file, header, options) {
+// The second worker is started ahead, when this one starts (and again after
+// each use), and waits for its half: started only when a large file came, it
+// began its half several hundred milliseconds after this one (its script
+// fetched and compiled meanwhile) and the whole waited for it.
+const PART = 'rotcalc-file-part'; // the second worker's name
+let spare = null; // { worker, failed }
+
+function startSpare() {
+  if (self.name === PART || spare) return;
   let worker;
   try {
-    worker = new Worker(self.location.href);
+    worker = new Worker(self.location.href, { name: PART });
   } catch {
+    return; // a policy without worker-src 'self': one worker does both halves
+  }
+  const s = { worker, failed: false };
+  worker.onerror = (event) => {
+    event.preventDefault?.();
+    s.failed = true;
+  };
+  spare = s;
+}
+
+/**
+ * The second half in the second worker: { worker, bytes, rows, skipped,
+ * result (a promise of its last message) }, or null when there is none.
+ */
+function startPart(module, file, header, options) {
+  const s = spare;
+  spare = null;
+  if (!s || s.failed) {
+    s?.worker.terminate();
     return null;
   }
+  const { worker } = s;
   const part = { worker, bytes: 0, rows: 0, skipped: 0, result: null };
   part.result = new Promise((resolve) => {
     worker.onmessage = (event) => {
@@ -208,6 +251,7 @@ const failure = (e) => ({ message: e instanceof FileError ? e.message : `the con
 
 self.onmessage = (event) => {
   const message = event.data;
-  if (message?.type === 'start') convert(message).catch((e) => postMessage({ type: 'error', ...failure(e) }));
+  if (message?.type === 'start') convert(message).catch((e) => postMessage({ type: 'error', ...failure(e) })).finally(startSpare);
   else if (message?.type === 'part') convertPart(message).catch((e) => postMessage({ type: 'part-error', ...failure(e) }));
 };
+startSpare();
