@@ -4,7 +4,7 @@
 import { init } from '../src/js/index.mjs';
 import { parseExpression, parseNumber, parseNumbers, parseRotationText, significantDigits } from '../src/js/parse.mjs';
 import { angleTexts, display, el, fill, fmt, list, listAngles, listNegated, texts } from './format.mjs';
-import { decodeHash, encodeHash, EXTRAS_KEYS, KINDS } from './hash.mjs';
+import { decodeHash, encodeHash, EXTRAS_KEYS, FILE_KEYS, KINDS } from './hash.mjs';
 import { startAnnouncer } from './announce.mjs';
 import { afterFirstFrame, afterFirstPaint } from './paint.mjs';
 import { restoreControls } from './controls.mjs';
@@ -57,6 +57,8 @@ let view;
 let ops;
 let extras; // keyframes and Davenport angles
 let linkedExtras = {}; // their state from the link, until they start
+let linkedFile = {}; // the file area's options from the link
+let fileArea = null;
 // Loaded right after the first result (not needed to show the numbers):
 // the 3D view, the explain view and the operations.
 let renderExplanation = null;
@@ -832,7 +834,7 @@ let hashTimer = 0;
 let lastHash = '';
 
 function currentHash() {
-  return encodeHash({ ...state, ...extras?.state(), src: state.source, in: state.input });
+  return encodeHash({ ...state, ...extras?.state(), ...fileArea?.state(), src: state.source, in: state.input });
 }
 
 function scheduleHash() {
@@ -857,6 +859,8 @@ function applyHash(hash) {
   if (state.digits !== 'full') previousDigits = state.digits;
   linkedExtras = Object.fromEntries(Object.values(EXTRAS_KEYS).flat().filter((k) => k in settings).map((k) => [k, settings[k]]));
   extras?.apply(linkedExtras);
+  linkedFile = Object.fromEntries(FILE_KEYS.filter((k) => k in settings).map((k) => [k, settings[k]]));
+  fileArea?.apply(linkedFile);
   if (settings.src && settings.in && !panels[settings.src].hidden) {
     try {
       state.rotation = fromValues(settings.src, settings.in);
@@ -1124,13 +1128,15 @@ async function main() {
   });
   extras.apply(linkedExtras);
   $('#file-card').open = state.file === '1';
-  setupFileArea({
+  fileArea = setupFileArea({
     frames,
     onToggle: (open) => {
       state.file = open ? '1' : '0';
       scheduleHash();
     },
+    changed: scheduleHash,
   });
+  fileArea.apply(linkedFile);
   startAnnouncer();
   $('#status').textContent = 'Ready. Edit any panel: the others follow.';
   document.body.dataset.ready = 'true';

@@ -33,10 +33,29 @@ const ENUMS = {
   dv: ['0', '1'], // the Davenport area open
   dvo: ['intrinsic', 'extrinsic'],
 };
-// Free texts: the operands, and the keyframes (kfx), Davenport axes and angles.
-const TEXTS = ['a', 'b', 'v', 'from', 'to', 'kfx', 'dva1', 'dva2', 'dva3', 'dvin'];
+// The Convert a file area's options: input kind, quaternion orders, Euler
+// sequences, degrees, format, digits, coordinate conventions ('' is none), skip bad rows.
+Object.assign(ENUMS, {
+  fk: ['auto', 'quaternion', 'matrix', 'euler', 'rotvec', 'angleAxis', 'mrp', 'rodrigues'],
+  fio: ENUMS.order,
+  foo: ENUMS.order,
+  fis: ENUMS.seq,
+  fos: ENUMS.seq,
+  fid: ENUMS.file,
+  fod: ENUMS.file,
+  fsk: ENUMS.file,
+  fof: ['csv', 'npy', 'json'],
+  fd: DIGITS,
+  fcf: ['', ...ENUMS.ff],
+  fct: ['', ...ENUMS.ff],
+});
+const FILE_OUTPUTS = ['quat', 'matrix', 'rotvec', 'euler'];
+// Free texts: the operands, the keyframes (kfx), Davenport axes and angles, the file's columns (fc).
+const TEXTS = ['a', 'b', 'v', 'from', 'to', 'kfx', 'dva1', 'dva2', 'dva3', 'dvin', 'fc'];
 /** The keys of the Keyframes and Davenport areas (written only while the area is open). */
 export const EXTRAS_KEYS = { kf: ['kf', 'kfx', 'kfm', 'kft'], dv: ['dv', 'dva1', 'dva2', 'dva3', 'dvo', 'dvin'] };
+/** The Convert a file area's options (written only while it is open; the file itself is never in a link). */
+export const FILE_KEYS = ['fk', 'fc', 'fio', 'fis', 'fid', 'fo', 'foo', 'fos', 'fod', 'fof', 'fd', 'fcf', 'fct', 'fsk'];
 const MAX_TEXT = 400;
 const MAX_HASH = 4000;
 
@@ -92,6 +111,11 @@ export function decodeHash(hash) {
       const t = /^-?[0-9]*\.?[0-9]+(e[+-]?[0-9]+)?$/i.test(value) ? Number(value) : NaN;
       if (Number.isFinite(t)) settings.kft = t;
       else problems.push(`kft = ${shown(value)} is not a time`);
+    } else if (key === 'fo') {
+      // The file's output kinds: one or more, each once.
+      const kinds = value === '' ? [] : value.split(','); // none: the converter asks for one
+      if (kinds.every((k) => FILE_OUTPUTS.includes(k)) && new Set(kinds).size === kinds.length) settings.fo = kinds;
+      else problems.push(`fo = ${shown(value)} is not a list of ${FILE_OUTPUTS.join(', ')}`);
     } else if (key === 'cam') {
       try {
         const { values } = parseNumbers(value);
@@ -128,5 +152,6 @@ export function encodeHash(s) {
   for (const [area, keys] of Object.entries(EXTRAS_KEYS)) {
     if (s[area] === '1') for (const key of keys) if (s[key] !== undefined) p.set(key, String(s[key]));
   }
+  if (s.file === '1') for (const key of FILE_KEYS) if (s[key] !== undefined) p.set(key, String(s[key])); // fo: an array, joined by commas
   return `#${p.toString()}`;
 }

@@ -348,3 +348,58 @@ test('angle-axis rows in degrees, chosen as the input kind, convert to quaternio
     await context.close();
   }
 });
+
+test('the area\'s options are in the link: a copied link reopens the area with them, and a file converts with them', async () => {
+  const first = await open();
+  const p = first.page;
+  await p.selectOption('#file-kind', 'euler');
+  await p.fill('#file-columns', '2-4');
+  await p.selectOption('#file-in-seq', 'zxz');
+  await p.locator('#file-in-deg').check();
+  await p.locator('input[name="file-out-kind"][value="matrix"]').uncheck();
+  for (const kind of ['quat', 'rotvec']) await p.locator(`input[name="file-out-kind"][value="${kind}"]`).check();
+  await p.selectOption('#file-out-order', 'xyzw');
+  await p.locator('#file-out-deg').check();
+  await p.selectOption('#file-format', 'json');
+  await p.selectOption('#file-digits', '6');
+  await p.selectOption('#file-frame-from', 'ros');
+  await p.selectOption('#file-frame-to', 'ned');
+  await p.locator('#file-skip').check();
+  await p.click('#copy-link'); // writes the link now (the columns' text is committed as the focus leaves it)
+  const link = await p.evaluate(() => location.href);
+  const hash = new URLSearchParams(new URL(link).hash.slice(1));
+  assert.deepEqual(['file', 'fk', 'fc', 'fis', 'fid', 'fo', 'foo', 'fod', 'fof', 'fd', 'fcf', 'fct', 'fsk'].map((k) => hash.get(k)),
+    ['1', 'euler', '2-4', 'zxz', '1', 'quat,rotvec', 'xyzw', '1', 'json', '6', 'ros', 'ned', '1']);
+  await first.context.close();
+
+  // The link in a new browser context: the area open, each option as it was.
+  const { context, page } = await open({ hash: new URL(link).hash });
+  assert.equal(await page.locator('#file-card').evaluate((d) => d.open), true);
+  const values = await page.evaluate(() => ['kind', 'columns', 'in-order', 'in-seq', 'out-order', 'out-seq', 'format', 'digits', 'frame-from', 'frame-to']
+    .map((id) => document.querySelector(`#file-${id}`).value));
+  assert.deepEqual(values, ['euler', '2-4', 'wxyz', 'zxz', 'xyzw', 'ZYX', 'json', '6', 'ros', 'ned']);
+  const checks = await page.evaluate(() => ['#file-in-deg', '#file-out-deg', '#file-skip', ...['quat', 'matrix', 'rotvec', 'euler'].map((k) => `input[name="file-out-kind"][value="${k}"]`)]
+    .map((s) => document.querySelector(s).checked));
+  assert.deepEqual(checks, [true, true, true, true, false, true, false]);
+  assert.deepEqual(await page.locator('#link-problems li').allTextContents(), []);
+  // Converted with those options: zxz angles in degrees from columns 2-4, to an x, y, z, w
+  // quaternion and a rotation vector in degrees, in NED from the ROS convention, 6 digits, JSON.
+  const angles = [[90, 0, 0], [10, 20, 30], [-45, 60, 15]];
+  const text = `t,a,b,c\n${angles.map((a, i) => `${i},${a.join(',')}`).join('\n')}\n`;
+  await convert(page, 'angles.csv', Buffer.from(text), 'text/csv');
+  assert.equal(await page.textContent('#file-error'), '');
+  const got = JSON.parse((await download(page)).bytes.toString('utf8'));
+  const six = (v) => v.map((x) => Number(x.toPrecision(6))).map((x) => (Object.is(x, -0) ? 0 : x));
+  assert.deepEqual(got, angles.map((a, i) => {
+    const r = Rotation.fromEuler('zxz', a, { degrees: true }).changeBasis('ros', 'ned');
+    return { t: i, xyzw: six(r.toQuaternion({ scalarFirst: false })), rotation_vector: six(r.toRotationVector({ degrees: true })) };
+  }));
+
+  // A link opened on the page (a new hash): its options replace these.
+  await page.evaluate(() => { location.hash = '#file=1&fof=npy&fo=matrix&fk=quaternion&fsk=0&fcf='; });
+  await page.waitForFunction(() => document.querySelector('#file-format').value === 'npy');
+  assert.deepEqual(await page.evaluate(() => [document.querySelector('#file-kind').value, document.querySelector('#file-skip').checked,
+    document.querySelector('#file-frame-from').value, [...document.querySelectorAll('input[name="file-out-kind"]:checked')].map((x) => x.value)]),
+  ['quaternion', false, '', ['matrix']]);
+  await context.close();
+});

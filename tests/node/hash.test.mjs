@@ -159,3 +159,48 @@ test('the Keyframes and Davenport areas: their keys are written only while each 
   assert.equal(decodeHash('#kft=Infinity').problems.length, 1);
   assert.equal(decodeHash(`#kfx=${'x'.repeat(401)}`).problems.length, 1); // free text: at most 400 characters
 });
+
+test('the Convert a file area\'s options: written only while it is open, read back exactly, refused as text', () => {
+  const base = { src: 'euler', in: [30, 20, 10], units: 'deg', order: 'wxyz', digits: '6', seq: 'ZYX', theme: 'auto', tol: 'typed', view: 'main', explain: '0', t: 0.5 };
+  const options = {
+    fk: 'angleAxis', fc: 'qw, qx, qy, qz', fio: 'xyzw', fis: 'zxz', fid: '1', fo: ['quat', 'euler'], foo: 'xyzw', fos: 'XYZ',
+    fod: '1', fof: 'json', fd: '6', fcf: 'ros', fct: 'ned', fsk: '1',
+  };
+  const closed = encodeHash({ ...base, ...options, file: '0' });
+  for (const key of Object.keys(options)) assert.doesNotMatch(closed, new RegExp(`[#&]${key}=`), key);
+  const open = encodeHash({ ...base, ...options, file: '1' });
+  const { settings, problems } = decodeHash(open);
+  assert.deepEqual(problems, []);
+  for (const [key, value] of Object.entries(options)) assert.deepEqual(settings[key], value, key);
+  assert.match(open, /&fo=quat%2Ceuler&/);
+  // No coordinate change, no columns, no output kind: empty values, read back as such.
+  const empty = decodeHash(encodeHash({ ...base, ...options, file: '1', fc: '', fcf: '', fct: '', fo: [] }));
+  assert.deepEqual(empty.problems, []);
+  assert.deepEqual([empty.settings.fc, empty.settings.fcf, empty.settings.fct, empty.settings.fo], ['', '', '', []]);
+  // Each list's values, and what is not in it.
+  const allowed = {
+    fk: ['auto', 'quaternion', 'matrix', 'euler', 'rotvec', 'angleAxis', 'mrp', 'rodrigues'],
+    fio: ['wxyz', 'xyzw'], foo: ['wxyz', 'xyzw'], fid: ['0', '1'], fod: ['0', '1'], fsk: ['0', '1'],
+    fof: ['csv', 'npy', 'json'], fd: ['3', '9', '17', 'full'], fis: ['ZYX', 'zxz'], fos: ['XYX', 'yzx'],
+    fcf: ['', 'ros', 'ned', 'enu', 'opencv', 'opengl', 'unity', 'unreal', 'blender'], fct: ['', 'blender'],
+  };
+  for (const [key, values] of Object.entries(allowed)) {
+    for (const value of values) assert.deepEqual(decodeHash(`#${key}=${value}`), { settings: { [key]: value }, problems: [] }, `${key}=${value}`);
+  }
+  assert.deepEqual(decodeHash('#fk=quat&fof=xlsx&fd=2&fd=18&fcf=ecef&fsk=yes&fis=Zyx').problems, [
+    '"fk" = "quat" is not one of auto, quaternion, matrix, euler, rotvec, angleAxis, …',
+    '"fof" = "xlsx" is not one of csv, npy, json',
+    '"fd" = "2" is not one of 3, 4, 5, 6, 7, 8, …',
+    '"fd" appears twice in the link; the first is used',
+    '"fcf" = "ecef" is not one of , ros, ned, enu, opencv, opengl, …',
+    '"fsk" = "yes" is not one of 0, 1',
+    '"fis" = "Zyx" is not one of XYZ, XZY, YXZ, YZX, ZXY, ZYX, …',
+  ]);
+  // The output kinds: a list of known kinds, each once.
+  assert.deepEqual(decodeHash('#fo=matrix').settings.fo, ['matrix']);
+  assert.deepEqual(decodeHash('#fo=rotvec,quat,matrix,euler').settings.fo, ['rotvec', 'quat', 'matrix', 'euler']);
+  assert.deepEqual(decodeHash('#fo=matrix,matrix').problems, ['fo = "matrix,matrix" is not a list of quat, matrix, rotvec, euler']);
+  assert.deepEqual(decodeHash('#fo=matrix,dcm').problems, ['fo = "matrix,dcm" is not a list of quat, matrix, rotvec, euler']);
+  assert.deepEqual(decodeHash('#fo=matrix,').settings, {});
+  assert.equal(decodeHash(`#fc=${'1'.repeat(401)}`).problems.length, 1); // the columns: free text, at most 400 characters
+});

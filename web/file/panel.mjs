@@ -7,13 +7,23 @@ import { compiledModule } from '../wasm.mjs';
 
 const $ = (s, root = document) => root.querySelector(s);
 
+// The options in the page's link (web/hash.mjs, FILE_KEYS): key -> control;
+// fo is the output kinds' checkboxes.
+const LINKED = {
+  fk: 'kind', fc: 'columns', fio: 'in-order', fis: 'in-seq', fid: 'in-deg', foo: 'out-order',
+  fos: 'out-seq', fod: 'out-deg', fof: 'format', fd: 'digits', fcf: 'frame-from', fct: 'frame-to', fsk: 'skip',
+};
+
 /**
  * Wire the area. frames: the facade's frames (for the convention lists);
- * onToggle(open): the page keeps the area's state in its link.
+ * onToggle(open): the page keeps the area's state in its link;
+ * changed(): an option changed. Returns { state(), apply(settings) }: the
+ * options for the link, and a link's options (those it has) set.
  */
-export function setupFileArea({ frames, onToggle }) {
+export function setupFileArea({ frames, onToggle, changed }) {
   const card = $('#file-card');
   let ready = false;
+  let linked = {}; // a link's options, set once the lists are filled
   let worker = null;
   let file = null;
   let running = null; // { started, rows }
@@ -50,7 +60,31 @@ export function setupFileArea({ frames, onToggle }) {
     });
     $('#file-convert').addEventListener('click', start);
     $('#file-cancel').addEventListener('click', cancel);
+    $('#file-body').addEventListener('change', changed);
     startWorker();
+    apply(linked);
+  }
+
+  const kindBoxes = () => card.querySelectorAll('input[name="file-out-kind"]');
+  /** The options as the link writes them (the worker reads them so too). */
+  function read() {
+    const s = { fo: [...kindBoxes()].filter((x) => x.checked).map((x) => x.value) };
+    for (const [key, id] of Object.entries(LINKED)) {
+      const control = $(`#file-${id}`);
+      s[key] = control.type === 'checkbox' ? (control.checked ? '1' : '0') : control.value;
+    }
+    return s;
+  }
+  function apply(s) {
+    linked = s;
+    if (!ready) return;
+    for (const [key, id] of Object.entries(LINKED)) {
+      if (!(key in s)) continue;
+      const control = $(`#file-${id}`);
+      if (control.type === 'checkbox') control.checked = s[key] === '1';
+      else control.value = s[key];
+    }
+    if (s.fo) for (const box of kindBoxes()) box.checked = s.fo.includes(box.value);
   }
 
   function startWorker() {
@@ -71,32 +105,6 @@ export function setupFileArea({ frames, onToggle }) {
     start();
   }
 
-  function options() {
-    const kinds = [...card.querySelectorAll('input[name="file-out-kind"]:checked')].map((x) => x.value);
-    const digits = $('#file-digits').value;
-    const from = $('#file-frame-from').value;
-    const to = $('#file-frame-to').value;
-    return {
-      input: {
-        kind: $('#file-kind').value,
-        columns: $('#file-columns').value,
-        scalarFirst: $('#file-in-order').value === 'wxyz',
-        seq: $('#file-in-seq').value,
-        degrees: $('#file-in-deg').checked,
-      },
-      output: {
-        kinds,
-        scalarFirst: $('#file-out-order').value === 'wxyz',
-        seq: $('#file-out-seq').value,
-        degrees: $('#file-out-deg').checked,
-        format: $('#file-format').value,
-        precision: digits === 'full' ? 'full' : Number(digits),
-      },
-      frames: from || to ? { from: from || to, to: to || from } : null,
-      skipBad: $('#file-skip').checked,
-    };
-  }
-
   function start() {
     if (!file) return;
     const module = compiledModule();
@@ -112,7 +120,7 @@ export function setupFileArea({ frames, onToggle }) {
     rate.textContent = '';
     $('#file-cancel').hidden = false;
     status.textContent = `Converting ${file.name}…`;
-    worker.postMessage({ type: 'start', module, file, options: options() });
+    worker.postMessage({ type: 'start', module, file, settings: read() });
   }
 
   function cancel() {
@@ -150,16 +158,12 @@ export function setupFileArea({ frames, onToggle }) {
     $('#file-preview').hidden = false;
   }
 
-  function perSecond(rows, ms) {
-    return ms > 0 ? `${Math.round((rows / ms) * 1000).toLocaleString('en')} rows/s` : '';
-  }
-
   function message(m) {
     if (!running) return;
     if (m.type === 'progress') {
       running.rows = m.rows;
       progress.value = running.size ? m.bytes / running.size : 0;
-      rate.textContent = `${m.rows.toLocaleString('en')} rows, ${perSecond(m.rows, m.ms)}${m.skipped ? `, ${m.skipped.toLocaleString('en')} skipped` : ''}`;
+      rate.textContent = m.text;
     } else if (m.type === 'preview') {
       showPreview(m.preview);
     } else if (m.type === 'error') {
@@ -170,30 +174,18 @@ export function setupFileArea({ frames, onToggle }) {
     } else if (m.type === 'done') {
       finish();
       progress.value = 1;
-      const { stats } = m;
-      rate.textContent = `${stats.rows.toLocaleString('en')} rows in ${(m.ms / 1000).toFixed(2)} s, ${perSecond(stats.rows, m.ms)}`;
+      rate.textContent = m.rate;
       showPreview(m.preview);
-      const read = describeInput(stats);
-      const skipped = stats.skipped ? ` ${stats.skipped.toLocaleString('en')} bad ${stats.skipped === 1 ? 'row was' : 'rows were'} skipped${stats.skipped > stats.bad.length ? ` (the first ${stats.bad.length} are listed)` : ''}.` : '';
-      status.textContent = `Converted ${stats.rows.toLocaleString('en')} ${stats.rows === 1 ? 'row' : 'rows'} (${read}).${skipped}`;
-      $('#file-bad').replaceChildren(...stats.bad.map((b) => el('li', {}, `${b.where} skipped: ${b.message}: ${b.text}`)));
+      status.textContent = m.status;
+      $('#file-bad').replaceChildren(...m.bad.map((b) => el('li', {}, b)));
       url = URL.createObjectURL(m.blob);
       const a = $('#file-download');
       const base = file.name.replace(/\.[^.]*$/, '') || 'rotations';
       a.href = url;
-      a.download = `${base}-converted${blobEnding(m.blob)}`;
+      a.download = `${base}-converted${m.ending}`;
       a.textContent = `Download ${a.download} (${m.blob.size.toLocaleString('en')} bytes)`;
       a.hidden = false;
     }
-  }
-
-  const blobEnding = (blob) => ({ 'text/csv': '.csv', 'application/json': '.json', 'application/octet-stream': '.npy' }[blob.type] ?? '');
-
-  function describeInput(s) {
-    const kind = { quaternion: `quaternion [${s.scalarFirst ? 'w, x, y, z' : 'x, y, z, w'}]`, matrix: 'rotation matrix', euler: `Euler ${s.seq}`, rotvec: 'rotation vector', angleAxis: 'angle-axis', mrp: 'modified Rodrigues parameters', rodrigues: 'Rodrigues (Gibbs) vector' }[s.kind] ?? s.kind;
-    const unit = s.degrees === null ? '' : s.degrees ? ', degrees' : ', radians';
-    const from = { text: s.delimiter === 'whitespace' ? 'text in columns' : s.delimiter === '\t' ? 'TSV' : s.delimiter === ';' ? 'text with semicolons' : 'CSV', npy: '.npy', json: 'JSON' }[s.format];
-    return `${from}; ${kind}${unit} from ${s.columns.length === 1 ? `the value ${s.columns[0]}` : `columns ${s.columns.join(', ')}`}`;
   }
 
   card.addEventListener('toggle', () => {
@@ -201,4 +193,5 @@ export function setupFileArea({ frames, onToggle }) {
     onToggle(card.open);
   });
   if (card.open) prepare();
+  return { state: () => (ready ? read() : linked), apply };
 }

@@ -11,9 +11,10 @@
 // so the result is the same bytes as from one pass; the second half's line
 // numbers are counted on from the first's.
 //
-// Messages in: { type: 'start', module (WebAssembly.Module), file (File), options }.
-// Out: { type: 'progress', bytes, rows, skipped, ms }, { type: 'preview', preview, stats },
-// { type: 'done', blob, stats, preview, ms } or { type: 'error', message }.
+// Messages in: { type: 'start', module (WebAssembly.Module), file (File), settings (the page's options, see optionsOf) }.
+// Out: { type: 'progress', bytes, rows, text }, { type: 'preview', preview },
+// { type: 'done', blob, ending (.csv, .npy, .json), preview, and for people:
+// rate, status, bad (the listed bad rows) } or { type: 'error', message }.
 // Between the two workers: { type: 'part', module, file (the second half), header, options };
 // back { type: 'part-progress', bytes, rows, skipped }, { type: 'part-done', blob, stats }
 // or { type: 'part-error', message, file }.
@@ -162,7 +163,27 @@ function startPart(module, file, header, options) {
   return part;
 }
 
-async function convert({ module, file, options }) {
+/**
+ * The converter's options from the page's (those its link holds, see
+ * web/hash.mjs FILE_KEYS): input kind, columns, quaternion order, Euler
+ * sequence and degrees in and out, output kinds, format, digits, coordinate
+ * conventions ('' is none; one alone names both) and skip bad rows.
+ */
+export function optionsOf(s) {
+  const from = s.fcf || s.fct;
+  const to = s.fct || s.fcf;
+  return {
+    input: { kind: s.fk, columns: s.fc, scalarFirst: s.fio === 'wxyz', seq: s.fis, degrees: s.fid === '1' },
+    output: {
+      kinds: s.fo, scalarFirst: s.foo === 'wxyz', seq: s.fos, degrees: s.fod === '1', format: s.fof, precision: s.fd === 'full' ? 'full' : Number(s.fd),
+    },
+    frames: from ? { from, to } : null,
+    skipBad: s.fsk === '1',
+  };
+}
+
+async function convert({ module, file, settings }) {
+  const options = optionsOf(settings);
   provideModule(module);
   const lib = await init();
   const started = performance.now();
@@ -174,17 +195,18 @@ async function convert({ module, file, options }) {
   let previewSent = false;
   const onChunk = (bytes) => {
     if (!previewSent && conv.preview.after.rows.length > 0) {
-      postMessage({ type: 'preview', preview: conv.preview, stats: conv.stats });
+      postMessage({ type: 'preview', preview: conv.preview });
       previewSent = true;
     }
     const now = performance.now();
     if (now - lastProgress >= PROGRESS_MS) {
+      const rows = conv.stats.rows + (part?.rows ?? 0);
+      const skipped = conv.stats.skipped + (part?.skipped ?? 0);
       postMessage({
         type: 'progress',
         bytes: bytes + (part?.bytes ?? 0),
-        rows: conv.stats.rows + (part?.rows ?? 0),
-        skipped: conv.stats.skipped + (part?.skipped ?? 0),
-        ms: now - started,
+        rows,
+        text: `${rows.toLocaleString('en')} rows, ${perSecond(rows, now - started)}${skipped ? `, ${skipped.toLocaleString('en')} skipped` : ''}`,
       });
       lastProgress = now;
     }
@@ -222,7 +244,27 @@ async function convert({ module, file, options }) {
   }
   const [type] = conv.type;
   const blob = new Blob(blobs, { type });
-  postMessage({ type: 'done', blob, stats, preview: conv.preview, ms: performance.now() - started, bytes: file.size });
+  const ms = performance.now() - started;
+  const skipped = stats.skipped ? ` ${stats.skipped.toLocaleString('en')} bad ${stats.skipped === 1 ? 'row was' : 'rows were'} skipped${stats.skipped > stats.bad.length ? ` (the first ${stats.bad.length} are listed)` : ''}.` : '';
+  postMessage({
+    type: 'done',
+    blob,
+    ending: conv.type[1],
+    preview: conv.preview,
+    rate: `${stats.rows.toLocaleString('en')} rows in ${(ms / 1000).toFixed(2)} s, ${perSecond(stats.rows, ms)}`,
+    status: `Converted ${stats.rows.toLocaleString('en')} ${stats.rows === 1 ? 'row' : 'rows'} (${describeInput(stats)}).${skipped}`,
+    bad: stats.bad.map((b) => `${b.where} skipped: ${b.message}: ${b.text}`),
+  });
+}
+
+const perSecond = (rows, ms) => (ms > 0 ? `${Math.round((rows / ms) * 1000).toLocaleString('en')} rows/s` : '');
+
+/** What was read, in words, for the page's status: "CSV; quaternion [w, x, y, z] from columns qw, qx, qy, qz". */
+function describeInput(s) {
+  const kind = { quaternion: `quaternion [${s.scalarFirst ? 'w, x, y, z' : 'x, y, z, w'}]`, matrix: 'rotation matrix', euler: `Euler ${s.seq}`, rotvec: 'rotation vector', angleAxis: 'angle-axis', mrp: 'modified Rodrigues parameters', rodrigues: 'Rodrigues (Gibbs) vector' }[s.kind] ?? s.kind;
+  const unit = s.degrees === null ? '' : s.degrees ? ', degrees' : ', radians';
+  const from = { text: s.delimiter === 'whitespace' ? 'text in columns' : s.delimiter === '\t' ? 'TSV' : s.delimiter === ';' ? 'text with semicolons' : 'CSV', npy: '.npy', json: 'JSON' }[s.format];
+  return `${from}; ${kind}${unit} from ${s.columns.length === 1 ? `the value ${s.columns[0]}` : `columns ${s.columns.join(', ')}`}`;
 }
 
 /** The second half (after a copy of the header line): { type: 'part-done', blob, stats }; onProgress(message) now and then. */
