@@ -403,3 +403,56 @@ test('the area\'s options are in the link: a copied link reopens the area with t
   ['quaternion', false, '', ['matrix']]);
   await context.close();
 });
+
+test('JSON and .npy output of a 10 MB file, in two halves at once: the same bytes as one worker gives, every row in order', async () => {
+  const n = 120000;
+  const qs = quats(n, 7);
+  const text = `t,qw,qx,qy,qz\n${qs.map((v, i) => `${i},${v.join(',')}`).join('\n')}\n`;
+  assert.ok(text.length > 9e6, 'above the two-worker size');
+  // The first half all bad rows (zero quaternions): JSON's array then opens with the second half's first row.
+  // (Each zero as long as the number it replaces: the file stays as large.)
+  const halfBad = `t,qw,qx,qy,qz\n${qs.map((v, i) => `${i},${(i < n / 2 ? v.map((x) => '0'.repeat(String(x).length)) : v).join(',')}`).join('\n')}\n`;
+  assert.equal(halfBad.length, text.length);
+  const outputs = {};
+  for (const workers of [2, 1]) {
+    const { context, page, requests } = await open();
+    let since = 0; // the requests of the page as converted
+    if (workers === 1) {
+      await context.route('**/file-worker.js', async (route) => { // no worker-src: one worker does both halves
+        const response = await route.fetch();
+        await route.fulfill({ response, headers: { ...response.headers(), 'content-security-policy': "default-src 'none'; script-src 'wasm-unsafe-eval'" } });
+      });
+      since = requests.length;
+      await page.reload();
+      await page.waitForSelector('body[data-ready="true"]');
+    }
+    await page.locator('#file-skip').check();
+    for (const format of ['json', 'npy']) {
+      await page.selectOption('#file-format', format);
+      await convert(page, `big.csv`, Buffer.from(text), 'text/csv');
+      assert.equal(await page.textContent('#file-error'), '');
+      outputs[`${format}${workers}`] = (await download(page)).bytes;
+    }
+    await page.selectOption('#file-format', 'json');
+    await convert(page, 'halfbad.csv', Buffer.from(halfBad), 'text/csv');
+    assert.match(await page.textContent('#file-status'), /^Converted 60,000 rows \(.*\)\. 60,000 bad rows were skipped \(the first 100 are listed\)\.$/);
+    outputs[`halfbad${workers}`] = (await download(page)).bytes;
+    // Each of the three files had its second half in the waiting second worker, and a new one replaced it.
+    await expectFetches(() => requests.slice(since).filter((u) => /file-worker\.js$/.test(u)).length, workers === 2 ? 2 + 3 : 1);
+    await context.close();
+  }
+  for (const key of ['json', 'npy', 'halfbad']) assert.ok(outputs[`${key}2`].equals(outputs[`${key}1`]), `${key}: two workers, one worker: the same bytes`);
+  const json = JSON.parse(outputs.json2.toString('utf8'));
+  assert.equal(json.length, n);
+  const { shape, data } = readNpy(outputs.npy2);
+  assert.deepEqual(shape, [n, 10]);
+  for (const k of [0, 1, 59999, 60000, 60001, n - 1]) {
+    const m = Rotation.fromQuaternion(qs[k]).toMatrix();
+    assert.deepEqual(json[k], { t: k, matrix: m }, `JSON row ${k}`);
+    assert.deepEqual(Array.from(data.subarray(10 * k, 10 * k + 10)), [k, ...m.flat()], `.npy row ${k}`);
+  }
+  const halfbad = JSON.parse(outputs.halfbad2.toString('utf8'));
+  assert.equal(halfbad.length, n / 2);
+  assert.deepEqual(halfbad[0], { t: n / 2, matrix: Rotation.fromQuaternion(qs[n / 2]).toMatrix() });
+  assert.equal(halfbad.at(-1).t, n - 1);
+});

@@ -196,7 +196,7 @@ function checkOptions(o) {
   const p = output.precision ?? 0;
   if (!(p === 0 || p === 'full' || p === null || (Number.isInteger(p) && p >= 1 && p <= 17))) throw new FileError(`precision must be 1 to 17 significant digits or full, got ${quoted(String(p))}`);
   output.precision = p || 'full';
-  return { input, output, frames: o.frames ?? null, skipBad: Boolean(o.skipBad), continued: Boolean(o.continued) };
+  return { input, output, frames: o.frames ?? null, skipBad: Boolean(o.skipBad), continued: Boolean(o.continued), first: Boolean(o.first) };
 }
 
 /** The output's column groups, each { kind, names, key (JSON), nested? }. */
@@ -244,7 +244,10 @@ const csvCell = (text) => (/[",\n\r]/.test(text) ? `"${text.replace(/"/g, '""')}
  * at the end). Throws FileError on a bad file, a bad option or (without
  * skipBad) the first bad row. With { continued: true } the bytes are the
  * rest of a file whose first part is converted elsewhere, after a copy of
- * its header line: the header sets the layout and is not written again.
+ * its header line: the header sets the layout and is not written again, a
+ * JSON row starts with its separator from the row before, and there is no
+ * .npy header. With { first: true } they are that first part: JSON's array
+ * is left open, and the .npy header is head(rows) once the total is known.
  */
 export function createConverter(lib, options = {}) {
   const { Rotation, RotationArray } = lib;
@@ -272,7 +275,7 @@ export function createConverter(lib, options = {}) {
   let firstBytes = new Uint8Array(0);
   let pending = []; // rows of the current chunk, readable ones and ones with a problem, in file order
   let parts = []; // output pieces of the current write()
-  let wroteAny = false; // JSON: a row was written (the separator)
+  let wroteAny = opt.continued; // JSON: a row was written before (the separator)
 
   // ---- rows
 
@@ -1034,16 +1037,16 @@ export function createConverter(lib, options = {}) {
     if (last) {
       flush();
       if (!plan) throw new FileError('the file holds no rows (only blank lines or comments)');
-      if (output.format === 'json') parts.push(encoder.encode(wroteAny ? '\n]\n' : '[]\n'));
+      if (output.format === 'json' && !opt.first) parts.push(encoder.encode(wroteAny ? '\n]\n' : '[]\n'));
     } else if (pending.length >= CHUNK_ROWS) {
       flush();
     }
     return parts;
   }
 
-  function npyHead() {
+  function npyHead(rows = stats.rows) {
     const K = plan.count - plan.columns.length + outWidth;
-    let dict = `{'descr': '<f8', 'fortran_order': False, 'shape': (${stats.rows}, ${K}), }`;
+    let dict = `{'descr': '<f8', 'fortran_order': False, 'shape': (${rows}, ${K}), }`;
     const total = 10 + dict.length + 1;
     dict += ' '.repeat((64 - (total % 64)) % 64) + '\n';
     const head = new Uint8Array(10 + dict.length);
@@ -1067,8 +1070,10 @@ export function createConverter(lib, options = {}) {
      */
     end() {
       const last = take(new Uint8Array(0), true);
-      return { parts: last, head: output.format === 'npy' ? npyHead() : new Uint8Array(0) };
+      return { parts: last, head: output.format === 'npy' && !opt.continued ? npyHead() : new Uint8Array(0) };
     },
+    /** The .npy header for a file of `rows` rows in all (the first part's, see above), or an empty array. */
+    head: (rows) => (output.format === 'npy' ? npyHead(rows) : new Uint8Array(0)),
     /** The MIME type and file name ending of the output. */
     get type() {
       return { csv: ['text/csv', '.csv'], npy: ['application/octet-stream', '.npy'], json: ['application/json', '.json'] }[output.format];

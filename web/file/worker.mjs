@@ -4,12 +4,13 @@
 // stays bounded by the chunks, not the file: output is handed to Blobs
 // (held by the browser, not this heap) every few megabytes.
 //
-// A large CSV file with a header line, written as CSV, is converted in two
-// halves at once: this worker takes the rows up to a line break near the
-// middle, a second worker (this same script, started from here) the rest
-// after a copy of the header line. The halves' Blobs are joined in order,
-// so the result is the same bytes as from one pass; the second half's line
-// numbers are counted on from the first's.
+// A large CSV file with a header line (written as CSV, JSON or .npy) is
+// converted in two halves at once: this worker takes the rows up to a line
+// break near the middle, a second worker (this same script, started from
+// here) the rest after a copy of the header line. The halves' Blobs are
+// joined in order, so the result is the same bytes as from one pass (the
+// .npy header, which counts the rows, written for both); the second half's
+// line numbers are counted on from the first's.
 //
 // Messages in: { type: 'start', module (WebAssembly.Module), file (File), settings (the page's options, see optionsOf) }.
 // Out: { type: 'progress', bytes, rows, text }, { type: 'preview', preview },
@@ -89,12 +90,12 @@ async function run(conv, source, { prelude = null, onChunk = () => {} } = {}) {
 
 /**
  * Where to cut the file for two workers, or null to convert it in one: the
- * file is large, written as CSV, and its first line is the header (read by a
+ * file is large and its first line is the header (read by a
  * trial converter on the first 64 KiB, which also says it is text); the cut
  * follows the first line break from the middle on.
  */
 async function splitPoint(lib, file, options) {
-  if (file.size < SPLIT_BYTES || (options?.output?.format ?? 'csv') !== 'csv') return null;
+  if (file.size < SPLIT_BYTES) return null;
   const start = new Uint8Array(await file.slice(0, 65536).arrayBuffer());
   const nl = start.indexOf(10);
   if (nl < 0 || start[0] <= 32 || start[0] === 35 || start[0] === 37 || start[0] === 0xef) return null; // blank, comment, byte-order mark
@@ -190,7 +191,7 @@ async function convert({ module, file, settings }) {
   const split = await splitPoint(lib, file, options);
   const part = split ? startPart(module, file.slice(split.cut), split.header, options) : null;
   if (split && !part) split.cut = file.size; // no second worker: all of it here
-  const conv = createConverter(lib, options);
+  const conv = createConverter(lib, part ? { ...options, first: true } : options);
   let lastProgress = started;
   let previewSent = false;
   const onChunk = (bytes) => {
@@ -219,7 +220,7 @@ async function convert({ module, file, settings }) {
     throw e;
   }
   const stats = conv.stats;
-  const blobs = [mine.head, ...mine.blobs];
+  let blobs = [mine.head, ...mine.blobs];
   if (part) {
     let theirs = await part.result;
     part.worker.terminate();
@@ -237,10 +238,15 @@ async function convert({ module, file, settings }) {
       .replace(/^line (\d+)/, (_, n) => `line ${Number(n) + offset}`)
       .replace(/after line (\d+) \(byte (\d+)/, (_, n, b) => `after line ${Number(n) + offset} (byte ${Number(b) + split.cut - split.header.length}`);
     if (theirs.type === 'part-error') throw theirs.file ? new FileError(renumber(theirs.message)) : new Error(theirs.message);
-    stats.rows += theirs.stats.rows;
     stats.skipped += theirs.stats.skipped;
     for (const b of theirs.stats.bad) if (stats.bad.length < MAX_REPORTED) stats.bad.push({ ...b, where: renumber(b.where) });
-    blobs.push(theirs.blob);
+    // JSON: the second half's rows each start with ",\n" and it closes the
+    // array; when the first half wrote no row, the array opens here instead.
+    // .npy: the header says the rows of both.
+    const json = options.output.format === 'json';
+    if (json && stats.rows === 0) blobs = [theirs.stats.rows ? '[\n' : '[]\n', theirs.blob.slice(theirs.stats.rows ? 2 : theirs.blob.size)];
+    else blobs = [conv.head(stats.rows + theirs.stats.rows), ...mine.blobs, theirs.blob];
+    stats.rows += theirs.stats.rows;
   }
   const [type] = conv.type;
   const blob = new Blob(blobs, { type });
