@@ -23,8 +23,15 @@ const problems = [];
 before(async () => { env = await openBrowser(); });
 after(async () => { await env?.close(); });
 
-async function open({ hash = '#file=1', viewport = { width: 1366, height: 900 }, theme = 'light' } = {}) {
+/** The page; workerPolicy: the policy the worker's script is served with instead of the server's (before it is first fetched). */
+async function open({ hash = '#file=1', viewport = { width: 1366, height: 900 }, theme = 'light', workerPolicy = null } = {}) {
   const context = await env.browser.newContext({ viewport, colorScheme: theme, acceptDownloads: true });
+  if (workerPolicy) {
+    await context.route('**/file-worker.js', async (route) => {
+      const response = await route.fetch();
+      await route.fulfill({ response, headers: { ...response.headers(), 'content-security-policy': workerPolicy } });
+    });
+  }
   const page = watch(await context.newPage(), problems);
   const requests = [];
   page.on('request', (r) => requests.push(r.url()));
@@ -277,12 +284,8 @@ test('a file of 10 MB, converted in two halves at once: bad rows in each half ke
 });
 
 test('where the worker\'s policy forbids a second worker, the first converts both halves: the same rows, the same line numbers', async () => {
-  const { context, page, requests } = await open();
   // The worker's response with a policy that has no worker-src (as a host might send it).
-  await context.route('**/file-worker.js', async (route) => {
-    const response = await route.fetch();
-    await route.fulfill({ response, headers: { ...response.headers(), 'content-security-policy': "default-src 'none'; script-src 'wasm-unsafe-eval'" } });
-  });
+  const { context, page, requests } = await open({ workerPolicy: "default-src 'none'; script-src 'wasm-unsafe-eval'" });
   const n = 120000;
   const qs = quats(n, 6);
   const rows = qs.map((v, i) => `${i},${v.join(',')}`);
@@ -415,17 +418,8 @@ test('JSON and .npy output of a 10 MB file, in two halves at once: the same byte
   assert.equal(halfBad.length, text.length);
   const outputs = {};
   for (const workers of [2, 1]) {
-    const { context, page, requests } = await open();
-    let since = 0; // the requests of the page as converted
-    if (workers === 1) {
-      await context.route('**/file-worker.js', async (route) => { // no worker-src: one worker does both halves
-        const response = await route.fetch();
-        await route.fulfill({ response, headers: { ...response.headers(), 'content-security-policy': "default-src 'none'; script-src 'wasm-unsafe-eval'" } });
-      });
-      since = requests.length;
-      await page.reload();
-      await page.waitForSelector('body[data-ready="true"]');
-    }
+    // One worker: its policy has no worker-src, so it does both halves.
+    const { context, page, requests } = await open({ workerPolicy: workers === 1 ? "default-src 'none'; script-src 'wasm-unsafe-eval'" : null });
     await page.locator('#file-skip').check();
     for (const format of ['json', 'npy']) {
       await page.selectOption('#file-format', format);
@@ -438,7 +432,7 @@ test('JSON and .npy output of a 10 MB file, in two halves at once: the same byte
     assert.match(await page.textContent('#file-status'), /^Converted 60,000 rows \(.*\)\. 60,000 bad rows were skipped \(the first 100 are listed\)\.$/);
     outputs[`halfbad${workers}`] = (await download(page)).bytes;
     // Each of the three files had its second half in the waiting second worker, and a new one replaced it.
-    await expectFetches(() => requests.slice(since).filter((u) => /file-worker\.js$/.test(u)).length, workers === 2 ? 2 + 3 : 1);
+    await expectFetches(() => requests.filter((u) => /file-worker\.js$/.test(u)).length, workers === 2 ? 2 + 3 : 1);
     await context.close();
   }
   for (const key of ['json', 'npy', 'halfbad']) assert.ok(outputs[`${key}2`].equals(outputs[`${key}1`]), `${key}: two workers, one worker: the same bytes`);
