@@ -23,8 +23,15 @@ const problems = [];
 before(async () => { env = await openBrowser(); });
 after(async () => { await env?.close(); });
 
-async function open({ hash = '#file=1', viewport = { width: 1366, height: 900 }, theme = 'light' } = {}) {
+/** The page; workerPolicy: the policy the worker's script is served with instead of the server's (before it is first fetched). */
+async function open({ hash = '#file=1', viewport = { width: 1366, height: 900 }, theme = 'light', workerPolicy = null } = {}) {
   const context = await env.browser.newContext({ viewport, colorScheme: theme, acceptDownloads: true });
+  if (workerPolicy) {
+    await context.route('**/file-worker.js', async (route) => {
+      const response = await route.fetch();
+      await route.fulfill({ response, headers: { ...response.headers(), 'content-security-policy': workerPolicy } });
+    });
+  }
   const page = watch(await context.newPage(), problems);
   const requests = [];
   page.on('request', (r) => requests.push(r.url()));
@@ -37,6 +44,13 @@ async function open({ hash = '#file=1', viewport = { width: 1366, height: 900 },
 async function convert(page, name, buffer, mimeType = 'application/octet-stream') {
   await page.setInputFiles('#file-input', { name, mimeType, buffer });
   await page.waitForFunction(() => !document.querySelector('#file-download').hidden || document.querySelector('#file-error').textContent !== '', null, { timeout: 60000 });
+}
+
+/** Wait until count() is n (a worker's script is fetched a moment after the message that started it); then it must stay n. */
+async function expectFetches(count, n) {
+  for (let k = 0; k < 100 && count() < n; ++k) await new Promise((resolve) => setTimeout(resolve, 50));
+  await new Promise((resolve) => setTimeout(resolve, 200));
+  assert.equal(count(), n, `${count()} fetches of file-worker.js, ${n} expected`);
 }
 
 async function download(page) {
@@ -73,8 +87,7 @@ test('the worker is fetched only when the area opens; the link opens it', async 
   await page.waitForTimeout(300);
   assert.deepEqual(requests.filter((u) => /file-worker/.test(u)), []);
   await page.locator('#file-card summary').click();
-  await page.waitForTimeout(300);
-  assert.equal(requests.filter((u) => /file-worker\.js$/.test(u)).length, 1);
+  await expectFetches(() => requests.filter((u) => /file-worker\.js$/.test(u)).length, 2); // the worker, and the second it starts ahead for large files
   await page.waitForFunction(() => /(^#|&)file=1(&|$)/.test(location.hash));
   await context.close();
 });
@@ -241,10 +254,13 @@ test('a file of 10 MB, converted in two halves at once: bad rows in each half ke
   const textBothAgain = `t,qw,qx,qy,qz\n${rows.join('\n')}\n`;
   assert.ok(textBoth.length > 9e6 && textBoth.length < 11e6, 'above the two-worker size');
 
+  // The second worker is started ahead, with the first: two fetches of the script before any file.
+  const fetches = () => requests.filter((u) => /file-worker\.js$/.test(u)).length;
+  await expectFetches(fetches, 2);
   // Stop at the first bad row: the second half's, numbered as a line of the whole file.
   await convert(page, 'second.csv', Buffer.from(textSecond), 'text/csv');
   assert.equal(await page.textContent('#file-error'), `second.csv: line ${lineOf(100000)}: column "qx" is not a finite number: "zero": "100000,1,zero,0,0"`);
-  assert.equal(requests.filter((u) => /file-worker\.js$/.test(u)).length, 2, 'the second half had a worker of its own');
+  await expectFetches(fetches, 3); // the second half had that worker, and a new one waits for the next file
   // With a bad row in each half, the first half's is the first.
   await convert(page, 'both.csv', Buffer.from(textBoth), 'text/csv');
   assert.equal(await page.textContent('#file-error'), `both.csv: line ${lineOf(30000)}: q has zero length and names no rotation: [0, 0, 0, 0]: "30000,0,0,0,0"`);
@@ -268,12 +284,8 @@ test('a file of 10 MB, converted in two halves at once: bad rows in each half ke
 });
 
 test('where the worker\'s policy forbids a second worker, the first converts both halves: the same rows, the same line numbers', async () => {
-  const { context, page, requests } = await open();
   // The worker's response with a policy that has no worker-src (as a host might send it).
-  await context.route('**/file-worker.js', async (route) => {
-    const response = await route.fetch();
-    await route.fulfill({ response, headers: { ...response.headers(), 'content-security-policy': "default-src 'none'; script-src 'wasm-unsafe-eval'" } });
-  });
+  const { context, page, requests } = await open({ workerPolicy: "default-src 'none'; script-src 'wasm-unsafe-eval'" });
   const n = 120000;
   const qs = quats(n, 6);
   const rows = qs.map((v, i) => `${i},${v.join(',')}`);
@@ -338,4 +350,103 @@ test('angle-axis rows in degrees, chosen as the input kind, convert to quaternio
   } finally {
     await context.close();
   }
+});
+
+test('the area\'s options are in the link: a copied link reopens the area with them, and a file converts with them', async () => {
+  const first = await open();
+  const p = first.page;
+  await p.selectOption('#file-kind', 'euler');
+  await p.fill('#file-columns', '2-4');
+  await p.selectOption('#file-in-seq', 'zxz');
+  await p.locator('#file-in-deg').check();
+  await p.locator('input[name="file-out-kind"][value="matrix"]').uncheck();
+  for (const kind of ['quat', 'rotvec']) await p.locator(`input[name="file-out-kind"][value="${kind}"]`).check();
+  await p.selectOption('#file-out-order', 'xyzw');
+  await p.locator('#file-out-deg').check();
+  await p.selectOption('#file-format', 'json');
+  await p.selectOption('#file-digits', '6');
+  await p.selectOption('#file-frame-from', 'ros');
+  await p.selectOption('#file-frame-to', 'ned');
+  await p.locator('#file-skip').check();
+  await p.click('#copy-link'); // writes the link now (the columns' text is committed as the focus leaves it)
+  const link = await p.evaluate(() => location.href);
+  const hash = new URLSearchParams(new URL(link).hash.slice(1));
+  assert.deepEqual(['file', 'fk', 'fc', 'fis', 'fid', 'fo', 'foo', 'fod', 'fof', 'fd', 'fcf', 'fct', 'fsk'].map((k) => hash.get(k)),
+    ['1', 'euler', '2-4', 'zxz', '1', 'quat,rotvec', 'xyzw', '1', 'json', '6', 'ros', 'ned', '1']);
+  await first.context.close();
+
+  // The link in a new browser context: the area open, each option as it was.
+  const { context, page } = await open({ hash: new URL(link).hash });
+  assert.equal(await page.locator('#file-card').evaluate((d) => d.open), true);
+  const values = await page.evaluate(() => ['kind', 'columns', 'in-order', 'in-seq', 'out-order', 'out-seq', 'format', 'digits', 'frame-from', 'frame-to']
+    .map((id) => document.querySelector(`#file-${id}`).value));
+  assert.deepEqual(values, ['euler', '2-4', 'wxyz', 'zxz', 'xyzw', 'ZYX', 'json', '6', 'ros', 'ned']);
+  const checks = await page.evaluate(() => ['#file-in-deg', '#file-out-deg', '#file-skip', ...['quat', 'matrix', 'rotvec', 'euler'].map((k) => `input[name="file-out-kind"][value="${k}"]`)]
+    .map((s) => document.querySelector(s).checked));
+  assert.deepEqual(checks, [true, true, true, true, false, true, false]);
+  assert.deepEqual(await page.locator('#link-problems li').allTextContents(), []);
+  // Converted with those options: zxz angles in degrees from columns 2-4, to an x, y, z, w
+  // quaternion and a rotation vector in degrees, in NED from the ROS convention, 6 digits, JSON.
+  const angles = [[90, 0, 0], [10, 20, 30], [-45, 60, 15]];
+  const text = `t,a,b,c\n${angles.map((a, i) => `${i},${a.join(',')}`).join('\n')}\n`;
+  await convert(page, 'angles.csv', Buffer.from(text), 'text/csv');
+  assert.equal(await page.textContent('#file-error'), '');
+  const got = JSON.parse((await download(page)).bytes.toString('utf8'));
+  const six = (v) => v.map((x) => Number(x.toPrecision(6))).map((x) => (Object.is(x, -0) ? 0 : x));
+  assert.deepEqual(got, angles.map((a, i) => {
+    const r = Rotation.fromEuler('zxz', a, { degrees: true }).changeBasis('ros', 'ned');
+    return { t: i, xyzw: six(r.toQuaternion({ scalarFirst: false })), rotation_vector: six(r.toRotationVector({ degrees: true })) };
+  }));
+
+  // A link opened on the page (a new hash): its options replace these.
+  await page.evaluate(() => { location.hash = '#file=1&fof=npy&fo=matrix&fk=quaternion&fsk=0&fcf='; });
+  await page.waitForFunction(() => document.querySelector('#file-format').value === 'npy');
+  assert.deepEqual(await page.evaluate(() => [document.querySelector('#file-kind').value, document.querySelector('#file-skip').checked,
+    document.querySelector('#file-frame-from').value, [...document.querySelectorAll('input[name="file-out-kind"]:checked')].map((x) => x.value)]),
+  ['quaternion', false, '', ['matrix']]);
+  await context.close();
+});
+
+test('JSON and .npy output of a 10 MB file, in two halves at once: the same bytes as one worker gives, every row in order', async () => {
+  const n = 120000;
+  const qs = quats(n, 7);
+  const text = `t,qw,qx,qy,qz\n${qs.map((v, i) => `${i},${v.join(',')}`).join('\n')}\n`;
+  assert.ok(text.length > 9e6, 'above the two-worker size');
+  // The first half all bad rows (zero quaternions): JSON's array then opens with the second half's first row.
+  // (Each zero as long as the number it replaces: the file stays as large.)
+  const halfBad = `t,qw,qx,qy,qz\n${qs.map((v, i) => `${i},${(i < n / 2 ? v.map((x) => '0'.repeat(String(x).length)) : v).join(',')}`).join('\n')}\n`;
+  assert.equal(halfBad.length, text.length);
+  const outputs = {};
+  for (const workers of [2, 1]) {
+    // One worker: its policy has no worker-src, so it does both halves.
+    const { context, page, requests } = await open({ workerPolicy: workers === 1 ? "default-src 'none'; script-src 'wasm-unsafe-eval'" : null });
+    await page.locator('#file-skip').check();
+    for (const format of ['json', 'npy']) {
+      await page.selectOption('#file-format', format);
+      await convert(page, `big.csv`, Buffer.from(text), 'text/csv');
+      assert.equal(await page.textContent('#file-error'), '');
+      outputs[`${format}${workers}`] = (await download(page)).bytes;
+    }
+    await page.selectOption('#file-format', 'json');
+    await convert(page, 'halfbad.csv', Buffer.from(halfBad), 'text/csv');
+    assert.match(await page.textContent('#file-status'), /^Converted 60,000 rows \(.*\)\. 60,000 bad rows were skipped \(the first 100 are listed\)\.$/);
+    outputs[`halfbad${workers}`] = (await download(page)).bytes;
+    // Each of the three files had its second half in the waiting second worker, and a new one replaced it.
+    await expectFetches(() => requests.filter((u) => /file-worker\.js$/.test(u)).length, workers === 2 ? 2 + 3 : 1);
+    await context.close();
+  }
+  for (const key of ['json', 'npy', 'halfbad']) assert.ok(outputs[`${key}2`].equals(outputs[`${key}1`]), `${key}: two workers, one worker: the same bytes`);
+  const json = JSON.parse(outputs.json2.toString('utf8'));
+  assert.equal(json.length, n);
+  const { shape, data } = readNpy(outputs.npy2);
+  assert.deepEqual(shape, [n, 10]);
+  for (const k of [0, 1, 59999, 60000, 60001, n - 1]) {
+    const m = Rotation.fromQuaternion(qs[k]).toMatrix();
+    assert.deepEqual(json[k], { t: k, matrix: m }, `JSON row ${k}`);
+    assert.deepEqual(Array.from(data.subarray(10 * k, 10 * k + 10)), [k, ...m.flat()], `.npy row ${k}`);
+  }
+  const halfbad = JSON.parse(outputs.halfbad2.toString('utf8'));
+  assert.equal(halfbad.length, n / 2);
+  assert.deepEqual(halfbad[0], { t: n / 2, matrix: Rotation.fromQuaternion(qs[n / 2]).toMatrix() });
+  assert.equal(halfbad.at(-1).t, n - 1);
 });
