@@ -1,0 +1,48 @@
+// convert()'s quaternion -> matrix over 10^6 + 1 random inputs and edge
+// cases: the bits of the scalar formula (the WASM build computes two per
+// step in f64x2 lanes, the native build one). Kept apart from
+// heap.test.mjs: it alone takes most of that file's time.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { init } from 'rotcalc';
+import { random } from './helpers.mjs';
+
+const { RotationArray, convert } = await init();
+
+const next = random(13);
+const uniform = (count, scale = 1) => Float64Array.from({ length: count }, () => scale * (2 * next() - 1));
+const bits = (x) => new BigUint64Array(Float64Array.of(x).buffer)[0];
+function sameBits(actual, expected, label) {
+  assert.equal(actual.length, expected.length, `${label}: length`);
+  for (let k = 0; k < expected.length; ++k) {
+    if (bits(actual[k]) !== bits(expected[k])) assert.fail(`${label}: [${k}] is ${actual[k]}, expected ${expected[k]}`);
+  }
+}
+
+test('quaternion -> matrix (f64x2 pairs and an odd last one) has the bits of the scalar formula, on 10^6 + 1 inputs', () => {
+  // The core's operations in its order (src/core/quaternion.hpp,
+  // matrix_from_quaternion), in JS doubles: no fused multiply-add, so the
+  // scalar build's bits. The WASM build computes two per step in f64x2 lanes.
+  const n = 1e6 + 1;
+  const q = uniform(4 * n);
+  const edges = [[1, 0, 0, 0], [0, 0, 0, 1], [-0, 1, -0, 0], [1e-150, 1e-150, 0, 1e-150], [1e150, -1e150, 1e150, 1], [0.5, 0.5, 0.5, 0.5]];
+  edges.forEach((e, i) => q.set(e, 4 * (i * 99991)));
+  const m = convert('quaternion', q, 'matrix');
+  const rs = RotationArray.fromQuaternions(q.subarray(0, 4 * 1001));
+  const viaArray = rs.toMatrices();
+  const unit = rs.toQuaternions();
+  rs.free();
+  const formula = (src, i) => {
+    const [w, x, y, z] = src.subarray(4 * i, 4 * i + 4);
+    const ww = w * w, xx = x * x, yy = y * y, zz = z * z, xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y, wz = w * z;
+    const n2 = (ww + xx) + (yy + zz);
+    return [((ww + xx) - (yy + zz)) / n2, 2 * (xy - wz) / n2, 2 * (xz + wy) / n2,
+      2 * (xy + wz) / n2, ((ww + yy) - (xx + zz)) / n2, 2 * (yz - wx) / n2,
+      2 * (xz - wy) / n2, 2 * (yz + wx) / n2, ((ww + zz) - (xx + yy)) / n2].map((v) => v + 0);
+  };
+  for (let i = 0; i < n; ++i) {
+    const R = formula(q, i);
+    for (let k = 0; k < 9; ++k) if (bits(m[9 * i + k]) !== bits(R[k])) assert.fail(`element ${i} entry ${k}: ${m[9 * i + k]} vs ${R[k]}`);
+  }
+  for (let i = 0; i < 1001; ++i) sameBits(viaArray.subarray(9 * i, 9 * i + 9), formula(unit, i), `RotationArray.toMatrices element ${i}`);
+});
