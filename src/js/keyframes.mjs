@@ -70,7 +70,7 @@ function readQueryTimes(where, t, times) {
     const name = single ? 't' : `t[${i}]`;
     if (typeof x !== 'number') throw new TypeError(`${where}: ${name} must be a number, got ${describe(x)}`);
     if (!(x >= first && x <= last)) {
-      throw new RangeError(`${where}: ${name} = ${x} is ${Number.isNaN(x) ? 'not a number' : 'outside'} the keyframes' times [${first}, ${last}]`);
+      throw new RangeError(`${where}: ${name} = ${x} is ${Number.isNaN(x) ? 'not a number, so not within' : 'outside'} the keyframes' times [${first}, ${last}]`);
     }
     values[i] = x;
   }

@@ -105,7 +105,7 @@ test('errors name the argument and the value', () => {
   throwsWith(() => s.at([0, 'x']), TypeError, /^Slerp\.at: t\[1\] must be a number, got "x"$/);
   throwsWith(() => s.at('1'), TypeError, /^Slerp\.at: t must be a number or an array of numbers, got "1"$/);
   throwsWith(() => s.at(new DataView(new ArrayBuffer(8))), TypeError, /^Slerp\.at: t must be a number or an array of numbers/);
-  throwsWith(() => s.at([1, NaN]), RangeError, /^Slerp\.at: t\[1\] = NaN is not a number/);
+  throwsWith(() => s.at([1, NaN]), RangeError, /^Slerp\.at: t\[1\] = NaN is not a number, so not within the keyframes' times \[0, 2\]$/);
   throwsWith(() => s.at(-1e-300), RangeError, /^Slerp\.at: t = -1e-300 is outside the keyframes' times \[0, 2\]$/);
   throwsWith(() => s.at([2, 2.0000000000000004]), RangeError, /^Slerp\.at: t\[1\] = 2.0000000000000004 is outside/);
   const spline = new RotationSpline([0, 2], quarter);
