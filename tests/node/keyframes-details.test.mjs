@@ -87,6 +87,20 @@ test('times hands out a copy: changing it changes neither the keyframes nor the 
   near(s.at(2).toQuaternion(), about(1), 4e-16, 'after the caller changed its times');
 });
 
+test('each interpolator keeps its own segments: another one made in between does not change its answers', () => {
+  // 0, 90 and 180 degrees about z at t = 0, 1, 2 turn at a constant rate: 135 degrees at 1.5
+  // (a constant rate is a cubic with zero acceleration, so the spline is it too).
+  const z = RotationArray.fromRotationVectors([0, 0, 0, 0, 0, Math.PI / 2, 0, 0, Math.PI]);
+  const x = RotationArray.fromRotationVectors([0, 0, 0, 1, 0, 0, 2, 0, 0]);
+  const s = new Slerp([0, 1, 2], z);
+  const spline = new RotationSpline([0, 1, 2], z);
+  const others = [new Slerp([0, 1, 2], x), new RotationSpline([0, 1, 2], x)];
+  near(s.at(1.5).toQuaternion(), about(1.5), 4e-16, 'Slerp at 1.5');
+  near(spline.at(1.5).toQuaternion(), about(1.5), 1e-15, 'RotationSpline at 1.5');
+  near(spline.at(1.5, 1), [0, 0, Math.PI / 2], 1e-14, 'RotationSpline rate at 1.5');
+  assert.ok(others[0].at(1.5).angleTo(others[1].at(1.5)) < 1e-12);
+});
+
 test('errors name the argument and the value', () => {
   throwsWith(() => new Slerp([0, 1], Rotation.identity()), TypeError, /^new Slerp: rotations must be a RotationArray \(the key rotations\), got /);
   throwsWith(() => new RotationSpline([0, 1], [1, 0, 0, 0]), TypeError, /^new RotationSpline: rotations must be a RotationArray/);

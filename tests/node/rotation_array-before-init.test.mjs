@@ -2,9 +2,9 @@
 // naming itself (this file never calls init(), so its process has no core).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { RotationArray, convert, memory } from 'rotcalc';
+import { Rotation, RotationArray, convert, memory } from 'rotcalc';
 
-test('before init(): memory, RotationArray and convert say to await it, naming the call', () => {
+test('before init(): memory, RotationArray, convert, Davenport angles and groups say to await it, naming the call', () => {
   const calls = {
     'memory.alloc': () => memory.alloc(1),
     'memory.byteLength': () => memory.byteLength,
@@ -13,6 +13,8 @@ test('before init(): memory, RotationArray and convert say to await it, naming t
     'RotationArray.fromRotations': () => RotationArray.fromRotations([]),
     'RotationArray.fromMatrices': () => RotationArray.fromMatrices([1, 0, 0, 0, 1, 0, 0, 0, 1]),
     convert: () => convert('quaternion', [1, 0, 0, 0], 'matrix'),
+    'Rotation.fromDavenport': () => Rotation.fromDavenport([[1, 0, 0], [0, 1, 0], [0, 0, 1]], 'extrinsic', [0, 0, 0]),
+    'Rotation.createGroup': () => Rotation.createGroup('O'),
   };
   for (const [where, call] of Object.entries(calls)) {
     assert.throws(call, (e) => e.constructor === Error && e.message === `${where}: call and await init() before using rotcalc`, where);
