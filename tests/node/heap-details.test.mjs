@@ -121,3 +121,9 @@ test('toDavenport and eulerFamily read radians unless degrees are asked for', ()
   near(f.value, [Math.PI / 2], 1e-15, 'eulerFamily value, no options');
   near(rs.eulerFamily('ZYX', { degrees: true }).value, [90], 1e-13, 'eulerFamily value in degrees');
 });
+
+test('RotationArray.changeBasis names itself in its errors', () => {
+  const rs = RotationArray.fromRotationVectors([0, 0, Math.PI / 2]);
+  throwsWith(() => rs.changeBasis('ros', 'mars'), RangeError, /^RotationArray\.changeBasis: to is not a known coordinate convention: "mars" \(known: /);
+  throwsWith(() => rs.changeBasis('ros'), TypeError, /^RotationArray\.changeBasis: pass \(from, to\), two coordinate conventions, or \(\{ world: \[from, to\], body: \[from, to\] \}\), got 1 argument$/);
+});
