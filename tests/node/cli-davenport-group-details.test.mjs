@@ -59,3 +59,14 @@ test('--group with blanks around its parts, and with the frame change on the lin
   const plain = await runCli(['euler:ZYX', '-', '-d', '--group', 'C4', '--to', 'euler:ZYX', '--skip-bad'], input);
   assert.equal(plain.stdout, '10 0 0\n20 0 0\n');
 });
+
+test('euler targets and input kinds without a sequence, or with one that is no Euler sequence', async () => {
+  const needs = 'needs its sequence, as euler:ZYX (upper case: intrinsic) or euler:xyz (lower case: extrinsic)';
+  const notOne = 'is not an Euler sequence: use 3 letters of x, y, z, all lower case (extrinsic) or all upper case (intrinsic), no letter twice in a row';
+  await usage([...identity, 'euler'], `target "euler" ${needs}`);
+  await usage([...identity, 'euler:'], `target "euler:" ${needs}`);
+  await usage([...identity, 'euler:xyq'], `target "euler:xyq": "xyq" ${notOne}`);
+  await usage(['euler', '1', '2', '3'], `input kind "euler" ${needs}`);
+  await usage(['euler:', '1', '2', '3'], `input kind "euler:" ${needs}`);
+  await usage(['euler:XYQ', '1', '2', '3'], `input kind "euler:XYQ": "XYQ" ${notOne}`);
+});
