@@ -92,6 +92,9 @@ test('views on WASM memory: ranges that touch are fine, ranges that overlap are 
   throwsWith(() => convert('quaternion', a.subarray(0, 4), 'matrix', a.subarray(3, 12)), TypeError,
     /^convert: out overlaps the input in WASM memory \(in place, out may only be the input itself\)$/);
   throwsWith(() => convert('matrix', a.subarray(4, 13), 'quaternion', a.subarray(12, 16)), TypeError, /^convert: out overlaps the input/);
+  // The same width, shifted by one double: overlapping, not in place.
+  a.set([0, 0, Math.PI / 2], 20);
+  throwsWith(() => convert('rotationVector', a.subarray(20, 23), 'mrp', a.subarray(21, 24)), TypeError, /^convert: out overlaps the input/);
   // In place: a rotation vector turned into its MRP where it stands.
   a.set([0, 0, Math.PI / 2], 20);
   const v = a.subarray(20, 23);
