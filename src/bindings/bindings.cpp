@@ -24,6 +24,15 @@
 #define ROTCALC_PAGE 0
 #endif
 
+// The package's module calls the kernels that have f64x2 versions through
+// their *_vectorized entry points (batch.hpp: the same results, bit for
+// bit); the page's calls the scalar kernels alone, whose code is smaller.
+#if ROTCALC_PAGE
+#define ROTCALC_VECTORIZED(name) rotcalc::name
+#else
+#define ROTCALC_VECTORIZED(name) rotcalc::name##_vectorized
+#endif
+
 namespace {
 using Address = std::uintptr_t;
 using rotcalc::BatchResult;
@@ -55,14 +64,14 @@ int from_quaternions(Address i, std::size_t n, bool scalar_first, Address q) {
 }
 int from_matrices(Address i, std::size_t n, double tolerance, bool orthonormalize, Address q,
                   Address distance) {
-  return report(rotcalc::from_matrices(in(i), n, tolerance, orthonormalize, out(q),
-                                       distance ? out(distance) : nullptr));
+  return report(ROTCALC_VECTORIZED(from_matrices)(in(i), n, tolerance, orthonormalize, out(q),
+                                                  distance ? out(distance) : nullptr));
 }
 int from_angle_axis(Address i, std::size_t n, double scale, Address q) {
   return report(rotcalc::from_angle_axis(in(i), n, scale, out(q)));
 }
 int from_rotation_vectors(Address i, std::size_t n, double scale, Address q) {
-  return report(rotcalc::from_rotation_vectors(in(i), n, scale, out(q)));
+  return report(ROTCALC_VECTORIZED(from_rotation_vectors)(in(i), n, scale, out(q)));
 }
 int from_euler(int a0, int a1, int a2, bool intrinsic, Address i, std::size_t n, double scale,
                Address q) {
@@ -80,12 +89,12 @@ void to_angle_axis_pairs(Address q, std::size_t n, double scale, Address o) {
   rotcalc::to_angle_axis_pairs(in(q), n, scale, out(o));
 }
 void to_rotation_vectors(Address q, std::size_t n, double scale, Address o) {
-  rotcalc::to_rotation_vectors(in(q), n, scale, out(o));
+  ROTCALC_VECTORIZED(to_rotation_vectors)(in(q), n, scale, out(o));
 }
 void to_euler(int a0, int a1, int a2, bool intrinsic, Address q, std::size_t n, double scale,
               Address o, Address gimbal_lock) {
-  rotcalc::to_euler(sequence(a0, a1, a2, intrinsic), in(q), n, scale, out(o),
-                    gimbal_lock ? out(gimbal_lock) : nullptr);
+  ROTCALC_VECTORIZED(to_euler)(sequence(a0, a1, a2, intrinsic), in(q), n, scale, out(o),
+                               gimbal_lock ? out(gimbal_lock) : nullptr);
 }
 void check_matrices(Address m, std::size_t n, Address o) {
   rotcalc::check_matrices(in(m), n, out(o));
@@ -131,11 +140,7 @@ int power(Address q, std::size_t qs, Address t, std::size_t ts, std::size_t n, A
 }
 int slerp(Address a, std::size_t as, Address b, std::size_t bs, Address t, std::size_t ts,
           std::size_t n, Address o) {
-#if ROTCALC_PAGE
-  return report(rotcalc::slerp(in(a), as, in(b), bs, in(t), ts, n, out(o)));
-#else
-  return report(rotcalc::slerp_vectorized(in(a), as, in(b), bs, in(t), ts, n, out(o)));
-#endif
+  return report(ROTCALC_VECTORIZED(slerp)(in(a), as, in(b), bs, in(t), ts, n, out(o)));
 }
 int mean_accumulate(Address q, Address w, std::size_t n, Address sums) {
   return report(rotcalc::mean_accumulate(in(q), maybe_in(w), n, out(sums)));

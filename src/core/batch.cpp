@@ -373,6 +373,37 @@ BatchResult slerp_vectorized(const double* a, std::size_t a_stride, const double
 #endif
 }
 
+BatchResult from_matrices_vectorized(const double* in, std::size_t n, double tolerance,
+                                     bool orthonormalize, double* q, double* distance) {
+#ifdef ROTCALC_HAVE_SIMD_KERNELS
+  if (!orthonormalize) return simd::from_matrices(in, n, tolerance, q);
+#endif
+  return from_matrices(in, n, tolerance, orthonormalize, q, distance);
+}
+
+BatchResult from_rotation_vectors_vectorized(const double* in, std::size_t n, double scale, double* q) {
+#ifdef ROTCALC_HAVE_SIMD_KERNELS
+  if (scale == radian) return simd::from_rotation_vectors(in, n, q);
+#endif
+  return from_rotation_vectors(in, n, scale, q);
+}
+
+void to_rotation_vectors_vectorized(const double* q, std::size_t n, double scale, double* out) {
+#ifdef ROTCALC_HAVE_SIMD_KERNELS
+  simd::to_rotation_vectors(q, n, scale, out);
+#else
+  to_rotation_vectors(q, n, scale, out);
+#endif
+}
+
+void to_euler_vectorized(const EulerSequence& seq, const double* q, std::size_t n, double scale,
+                         double* out, double* gimbal_lock) {
+#ifdef ROTCALC_HAVE_SIMD_KERNELS
+  if (!gimbal_lock) return simd::to_euler(seq, q, n, scale, out);
+#endif
+  to_euler(seq, q, n, scale, out, gimbal_lock);
+}
+
 namespace {
 MeanSums load_mean(const double* p) {
   MeanSums m;
@@ -573,17 +604,11 @@ BatchResult from_any(const Representation& from, const double* in, std::size_t n
     case Kind::quaternion:
       return from_quaternions(in, n, o.scalar_first, q);
     case Kind::matrix:
-#ifdef ROTCALC_HAVE_SIMD_KERNELS
-      if (!o.orthonormalize) return simd::from_matrices(in, n, o.tolerance, q);
-#endif
-      return from_matrices(in, n, o.tolerance, o.orthonormalize, q, nullptr);
+      return from_matrices_vectorized(in, n, o.tolerance, o.orthonormalize, q, nullptr);
     case Kind::angle_axis:
       return from_angle_axis(in, n, o.scale, q);
     case Kind::rotation_vector:
-#ifdef ROTCALC_HAVE_SIMD_KERNELS
-      if (o.scale == radian) return simd::from_rotation_vectors(in, n, q);
-#endif
-      return from_rotation_vectors(in, n, o.scale, q);
+      return from_rotation_vectors_vectorized(in, n, o.scale, q);
     case Kind::mrp:
       return from_mrp(in, n, q);
     case Kind::rodrigues:
@@ -607,11 +632,7 @@ BatchResult to_any(const Representation& to, const double* q, std::size_t n,
       to_angle_axis(q, n, o.scale, out);
       return {};
     case Kind::rotation_vector:
-#ifdef ROTCALC_HAVE_SIMD_KERNELS
-      simd::to_rotation_vectors(q, n, o.scale, out);
-#else
-      to_rotation_vectors(q, n, o.scale, out);
-#endif
+      to_rotation_vectors_vectorized(q, n, o.scale, out);
       return {};
     case Kind::mrp:
       to_mrp(q, n, out);
@@ -619,11 +640,7 @@ BatchResult to_any(const Representation& to, const double* q, std::size_t n,
     case Kind::rodrigues:
       return to_rodrigues(q, n, out);
     case Kind::euler:
-#ifdef ROTCALC_HAVE_SIMD_KERNELS
-      simd::to_euler(to.seq, q, n, o.scale, out);
-#else
-      to_euler(to.seq, q, n, o.scale, out, nullptr);
-#endif
+      to_euler_vectorized(to.seq, q, n, o.scale, out, nullptr);
       return {};
   }
   return fail(Status::bad_argument, 0);

@@ -99,6 +99,17 @@ BatchResult slerp(const double* a, std::size_t a_stride, const double* b, std::s
 BatchResult slerp_vectorized(const double* a, std::size_t a_stride, const double* b,
                              std::size_t b_stride, const double* t, std::size_t t_stride,
                              std::size_t n, double* out);
+// The same for the kernels RotationArray and convert() share: each calls
+// the f64x2 kernel of batch_simd.hpp where the build has one and its
+// arguments are on its path (no orthonormalisation, no distances; radians
+// in for the exp map; no gimbal-lock flags), else the scalar kernel above.
+// Results are the scalar kernel's, bit for bit.
+BatchResult from_matrices_vectorized(const double* in, std::size_t n, double tolerance,
+                                     bool orthonormalize, double* q, double* distance);
+BatchResult from_rotation_vectors_vectorized(const double* in, std::size_t n, double scale, double* q);
+void to_rotation_vectors_vectorized(const double* q, std::size_t n, double scale, double* out);
+void to_euler_vectorized(const EulerSequence& seq, const double* q, std::size_t n, double scale,
+                         double* out, double* gimbal_lock);
 
 // The chordal mean (mean.hpp) over any number of calls: `sums` holds
 // mean_sums_size doubles [scale, M's upper triangle (10), its Kahan

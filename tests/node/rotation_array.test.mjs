@@ -103,6 +103,55 @@ test('fromEuler and toEuler agree with Rotation exactly in all 24 conventions', 
   sameElements(rs.toEuler('xzx', { degrees: true }), 3, (i) => singles[i].toEuler('xzx', { degrees: true }).angles, 'toEuler degrees');
 });
 
+// The package's fromMatrices, fromRotationVectors, toEuler and
+// toRotationVectors take two elements per step (f64x2) and hand a pair with
+// an element off the common path to the scalar code: each edge case below
+// sits in lane 0 and in lane 1 of a pair, next to a plain rotation, and as
+// the odd last element, and every result must be the single value's bits.
+test('edge inputs in either lane of a pair: fromMatrices, fromRotationVectors, toEuler, toRotationVectors are the single value bit for bit', () => {
+  const H = Math.SQRT1_2, plain = [0.8, 0.1, -0.4, 0.2];
+  const edges = [
+    [1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], // identity and half turns (w = 0)
+    [H, H, 0, 0], [H, 0, H, 0], [H, 0, -H, 0], [H, 0, 0, H], // quarter turns; ZYX gimbal lock at +-90 degrees
+    [0.5, 0.5, 0.5, 0.5], [0.5, -0.5, 0.5, -0.5], [1e-300, 1, 0, 0], [1, 1e-300, 0, 0], [1, 1e-9, -1e-9, 0],
+  ];
+  const layouts = [];
+  for (const e of edges) layouts.push([e, plain], [plain, e], [plain, plain, e]); // lane 0, lane 1, the odd last
+  for (const quats of layouts) {
+    const r = RotationArray.fromQuaternions(quats.flat());
+    const single = quats.map((q) => Rotation.fromQuaternion(q));
+    const label = JSON.stringify(quats);
+    for (const seq of ['ZYX', 'xyz', 'ZXZ', 'yxy']) {
+      sameElements(r.toEuler(seq), 3, (i) => single[i].toEuler(seq).angles, `toEuler ${seq} ${label}`);
+      sameElements(r.toEuler(seq, { degrees: true }), 3, (i) => single[i].toEuler(seq, { degrees: true }).angles, `degrees ${label}`);
+    }
+    sameElements(r.toRotationVectors(), 3, (i) => single[i].toRotationVector(), `toRotationVectors ${label}`);
+    sameElements(r.toRotationVectors({ degrees: true }), 3, (i) => single[i].toRotationVector({ degrees: true }), `degrees ${label}`);
+    const m = r.toMatrices();
+    sameElements(RotationArray.fromMatrices(m).toQuaternions(), 4, (i) => Rotation.fromMatrix(slice(m, i, 9)).toQuaternion(), `fromMatrices ${label}`);
+    // Exact axis matrices: pivot ties in Shepperd's choice.
+    const e = r.toRotationVectors();
+    sameElements(RotationArray.fromRotationVectors(e).toQuaternions(), 4, (i) => Rotation.fromRotationVector(slice(e, i, 3)).toQuaternion(), `fromRotationVectors ${label}`);
+  }
+  // Rotation vectors of every range the exp kernel tells apart: tiny, below
+  // and beyond pi / 2 of the half angle, a hair either side of pi, large.
+  const angles = [0, 1e-9, 5e-5, 1e-4, 1, Math.PI / 2, Math.PI - 1e-12, Math.PI, Math.PI + 1e-12, 4.7, 2 * Math.PI, 1e3];
+  const vectors = angles.flatMap((a) => [a * 0.6, -a * 0.8, 0, a, 0, 0]);
+  vectors.push(0, 0, 1e-200); // odd count
+  sameElements(RotationArray.fromRotationVectors(vectors).toQuaternions(), 4,
+    (i) => Rotation.fromRotationVector(slice(Float64Array.from(vectors), i, 3)).toQuaternion(), 'rotation vectors by range');
+  // Matrices the fast check does not settle (within the tolerance only after
+  // scaling, or off it), in either lane: accepted or rejected as Rotation does.
+  const I = [1, 0, 0, 0, 1, 0, 0, 0, 1], near = I.map((x, k) => x + (k === 1 ? 4e-7 : 0));
+  for (const [a, b] of [[near, I], [I, near]]) {
+    sameElements(RotationArray.fromMatrices([...a, ...b]).toQuaternions(), 4, (i) => Rotation.fromMatrix(i ? b : a).toQuaternion(), 'near the tolerance');
+  }
+  for (const at of [0, 1, 2]) {
+    const m = [I, I, I].map((x, k) => (k === at ? [1, 0, 0, 0, 1, 0, 0, 0, -1] : x)).flat();
+    throwsWith(() => RotationArray.fromMatrices(m), RangeError, new RegExp(`matrix ${at} \\(m\\[${9 * at}\\.\\.${9 * at + 8}\\]\\) is not a rotation matrix: det R = -1`));
+  }
+});
+
 test('magnitudes are toAngleAxis().angle; inverse and multiply agree with Rotation exactly', () => {
   sameElements(rs.magnitudes(), 1, (i) => [singles[i].toAngleAxis().angle], 'magnitudes');
   sameElements(rs.inverse().toQuaternions(), 4, (i) => singles[i].inverse().toQuaternion(), 'inverse');

@@ -1,8 +1,8 @@
 // The SIMD build against the scalar build (ROTCALC_SIMD=OFF), bit for bit:
 // every kernel with an f64x2 path (quaternion -> matrix, one rotation
-// applied to many vectors, one rotation per vector, slerp, and convert()'s
-// matrix check with Shepperd's quaternion, Euler angles, rotation vectors
-// and the exp map) on 10^6 random inputs and a set of edge inputs, odd
+// applied to many vectors, one rotation per vector, slerp, and the matrix
+// check with Shepperd's quaternion, Euler angles, rotation vectors and the
+// exp map, both through convert() and through RotationArray's kernels) on 10^6 random inputs and a set of edge inputs, odd
 // counts included (the scalar tail of each kernel). Quaternions are of mixed scale; matrices
 // are rotations (from random quaternions, the edge ones exact: axis turns,
 // half turns, pivot ties), some perturbed within the tolerance, and every
@@ -109,6 +109,31 @@ function slerpOperands(n) {
   return x;
 }
 
+// Unit quaternions, 4 per element, w >= 0 as RotationArray holds them:
+// random ones, and every 13th an edge one (the identity, half turns with
+// w = 0, quarter turns, gimbal lock of 'ZYX' and 'XYZ' at +-90 degrees,
+// the 120-degree turns about a diagonal).
+const H = Math.SQRT1_2;
+const edgeRotations = [
+  [1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], [H, H, 0, 0], [H, 0, H, 0], [H, 0, -H, 0], [H, 0, 0, H],
+  [0.5, 0.5, 0.5, 0.5], [0.5, -0.5, 0.5, -0.5], [0.5, 0.5, 0.5, -0.5], [0, H, H, 0], [0, H, 0, -H],
+];
+function unitQuaternions(n) {
+  const q = new Float64Array(4 * n);
+  for (let i = 0; i < n; ++i) {
+    if (i % 13 === 6) {
+      q.set(edgeRotations[(i / 13 | 0) % edgeRotations.length], 4 * i);
+      continue;
+    }
+    let w = next(), x = next(), y = next(), z = next();
+    if (i % 31 === 2) x = 0; // on a coordinate plane
+    if (i % 37 === 1) w = 1e-9 * w; // close to a half turn
+    const l = Math.hypot(w, x, y, z) * Math.sign(w || 1);
+    q.set([w / l, x / l, y / l, z / l], 4 * i);
+  }
+  return q;
+}
+
 // Representation codes of the binding's convert(): kind | axes << 4, 6, 8 | intrinsic << 10.
 const QUATERNION = 0, MATRIX = 1, ROTATION_VECTOR = 3;
 const euler = (a0, a1, a2, intrinsic) => 6 | (a0 << 4) | (a1 << 6) | (a2 << 8) | (intrinsic ? 1 << 10 : 0);
@@ -136,6 +161,16 @@ const kernels = {
   'convert rotation vector -> matrix (exp)': [-3, 9, (M, i, n, o) => M.convert(ROTATION_VECTOR, i, n, MATRIX, true, 1, 1e-6, false, o)],
   'convert rotation vector -> quaternion': [-3, 4, (M, i, n, o) => M.convert(ROTATION_VECTOR, i, n, QUATERNION, true, 1, 1e-6, false, o)],
   'convert quaternion -> rotation vector degrees': [4, 3, (M, i, n, o) => M.convert(QUATERNION, i, n, ROTATION_VECTOR, true, DEGREE, 1e-6, false, o)],
+  // The RotationArray kernels (fromMatrices, fromRotationVectors, toEuler, toRotationVectors).
+  'from_matrices (RotationArray.fromMatrices)': [9, 4, (M, i, n, o) => M.from_matrices(i, n, 1e-6, false, o, 0)],
+  'from_matrices, tolerance 1e-9': [9, 4, (M, i, n, o) => M.from_matrices(i, n, 1e-9, false, o, 0)],
+  'from_rotation_vectors (fromRotationVectors)': [-3, 4, (M, i, n, o) => M.from_rotation_vectors(i, n, 1, o)],
+  "to_euler 'ZYX' (rs.toEuler)": [-4, 3, (M, i, n, o) => M.to_euler(2, 1, 0, true, i, n, 1, o, 0)],
+  "to_euler 'xyz' degrees": [-4, 3, (M, i, n, o) => M.to_euler(0, 1, 2, false, i, n, DEGREE, o, 0)],
+  "to_euler 'ZXZ'": [-4, 3, (M, i, n, o) => M.to_euler(2, 0, 2, true, i, n, 1, o, 0)],
+  "to_euler 'yzy' degrees": [-4, 3, (M, i, n, o) => M.to_euler(1, 2, 1, false, i, n, DEGREE, o, 0)],
+  'to_rotation_vectors (rs.toRotationVectors)': [-4, 3, (M, i, n, o) => M.to_rotation_vectors(i, n, 1, o)],
+  'to_rotation_vectors degrees': [-4, 3, (M, i, n, o) => M.to_rotation_vectors(i, n, DEGREE, o)],
 };
 let failures = 0;
 for (const [name, [kind, outWidth, call]] of Object.entries(kernels)) {
@@ -143,7 +178,8 @@ for (const [name, [kind, outWidth, call]] of Object.entries(kernels)) {
   let compared = 0, differ = 0, statusDiffer = 0;
   for (let start = 0; start < N; start += CHUNK) {
     const n = Math.min(CHUNK, N - start);
-    const input = kind === 9 ? matrices(n) : kind === -9 ? slerpOperands(n) : kind === -3 ? rotationVectors(n) : numbers(width * n);
+    const input = kind === 9 ? matrices(n) : kind === -9 ? slerpOperands(n) : kind === -3 ? rotationVectors(n)
+      : kind === -4 ? unitQuaternions(n) : numbers(width * n);
     if (width === 7) {
       // Unit quaternions for apply (4 n doubles), then the vectors (3 n).
       for (let i = 0; i < n; ++i) {
