@@ -50,6 +50,7 @@ const SINGLE_N = quick ? 1e4 : 1e5;
 const gc = globalThis.gc ?? (() => {});
 
 const { Rotation, RotationArray, memory, convert } = await init();
+const raw = await createRotcalcModule(); // the bare module, for the WASM-store copy floor
 const heapAtStart = memory.byteLength;
 
 // ---------------------------------------------------------------- inputs
@@ -492,8 +493,15 @@ for (const n of SIZES) {
   h.one = RotationArray.fromQuaternions(input.q.subarray(0, 4));
   input.h = h;
   // The copy-bandwidth floor: TypedArray.set of as many bytes as a task
-  // reads and writes, timed with the task's contestants.
-  const copyFrom = new Float64Array(6 * n), copyTo = new Float64Array(6 * n);
+  // reads and writes, timed with the task's contestants (a memmove, which
+  // may write around the cache for large sizes), and the same bytes copied
+  // by a WASM loop of plain loads and stores (to_quaternions of a second
+  // module instance, in its memory): the floor a WASM kernel, whose every
+  // store first reads its cache line, can reach.
+  const most = Math.max(...TASKS.map((task) => task.moved)) / 2;
+  const copyFrom = new Float64Array(most * n), copyTo = new Float64Array(most * n);
+  const wasmFrom = raw.heap_alloc(most * n), wasmTo = raw.heap_alloc(most * n);
+  raw.HEAPF64.fill(0.5, wasmFrom / 8, wasmFrom / 8 + most * n);
   const heapBefore = memory.byteLength;
   results[n] = {};
   floorOf[n] = {};
@@ -509,6 +517,7 @@ for (const n of SIZES) {
     }
     const k = (task.moved * n) / 2; // doubles copied: read k, write k
     fns.floor = () => copyTo.set(copyFrom.subarray(0, k));
+    fns.wasmFloor = () => raw.to_quaternions(wasmFrom, Math.floor(k / 4), true, wasmTo);
     const native = runNative(dir, n, task.id);
     const ns = measure(fns, n);
     if (native) ns.native = native.ns;
@@ -538,12 +547,16 @@ for (const n of SIZES) {
     const js = Math.min(ns.three ?? Infinity, ns.glMatrix ?? Infinity);
     console.log(`  ${pad(`copy-bandwidth floor (${task.moved} doubles)`, 38)}${lpad(fmt(ns.floor, 2), 9)}` +
       `${lpad((ns.heap / ns.floor).toFixed(2), 9)}   (HeapArray time / floor)`);
+    console.log(`  ${pad('  the same copied by a WASM loop', 38)}${lpad(fmt(ns.wasmFloor, 2), 9)}` +
+      `${lpad((ns.heap / ns.wasmFloor).toFixed(2), 9)}   (HeapArray time / WASM-store floor)`);
     console.log(`  fastest JS library / rotcalc: HeapArray ${(js / ns.heap).toFixed(2)}` +
       (ns.convert !== undefined ? `, plain arrays ${(js / ns.convert).toFixed(2)}` : ''));
     if (outs.heap?.free) outs.heap.free();
     outs.heap?.result?.free();
   }
   for (const x of [h.q, h.m, h.e, h.v, h.rs, h.rs2, h.one]) x.free();
+  raw.heap_free(wasmFrom);
+  raw.heap_free(wasmTo);
   console.log(`WASM heap after N = ${n}: ${memory.byteLength} bytes (the inputs and outputs freed; memory never shrinks)`);
 }
 
@@ -694,7 +707,8 @@ for (const n of SIZES) {
     }
   }
   const q2m = r.q2m;
-  if (q2m) lines.push(`${verdict(q2m.heap / q2m.floor <= 1.6)} ${tag(n)} ${pad(TASKS[0].title, 42)} HeapArray / copy-bandwidth floor = ${(q2m.heap / q2m.floor).toFixed(2)} (${fmt(q2m.heap, 2)} / ${fmt(q2m.floor, 2)} ns; need <= 1.6)`);
+  if (q2m) lines.push(`${verdict(q2m.heap / q2m.floor <= 1.6)} ${tag(n)} ${pad(ALL_TASKS[0].title, 42)} HeapArray / copy-bandwidth floor = ${(q2m.heap / q2m.floor).toFixed(2)} (${fmt(q2m.heap, 2)} / ${fmt(q2m.floor, 2)} ns; need <= 1.6)`);
+  if (q2m) lines.push(`shown  ${tag(n)} ${pad(ALL_TASKS[0].title, 42)} HeapArray / WASM-store copy floor = ${(q2m.heap / q2m.wasmFloor).toFixed(2)} (${fmt(q2m.heap, 2)} / ${fmt(q2m.wasmFloor, 2)} ns)`);
   for (const id of ['m2euler', 'exp', 'log', 'slerp']) {
     const ns = r[id];
     if (ns?.native === undefined) continue;

@@ -151,14 +151,13 @@ namespace {
 // values, operation for operation as the scalar code (WASM has no fused
 // multiply-add, and division is correctly rounded in both), so each lane's
 // bits equal the scalar result's.
-// ((a + b) - (c + d)) / n2 and 2 u / n2, each + 0.0, as the scalar code.
-ROTCALC_SIMD_FN inline v128_t diagonal(v128_t a, v128_t b, v128_t c, v128_t d, v128_t n2) {
-  return wasm_f64x2_add(wasm_f64x2_div(wasm_f64x2_sub(wasm_f64x2_add(a, b), wasm_f64x2_add(c, d)), n2),
+// ((a + b) - (c + d)) r and u s (r = 1 / n2, s = 2 r), each + 0.0, as the scalar code.
+ROTCALC_SIMD_FN inline v128_t diagonal(v128_t a, v128_t b, v128_t c, v128_t d, v128_t r) {
+  return wasm_f64x2_add(wasm_f64x2_mul(wasm_f64x2_sub(wasm_f64x2_add(a, b), wasm_f64x2_add(c, d)), r),
                         wasm_f64x2_splat(0.0));
 }
-ROTCALC_SIMD_FN inline v128_t off_diagonal(v128_t u, v128_t n2) {
-  return wasm_f64x2_add(wasm_f64x2_div(wasm_f64x2_mul(wasm_f64x2_splat(2.0), u), n2),
-                        wasm_f64x2_splat(0.0));
+ROTCALC_SIMD_FN inline v128_t off_diagonal(v128_t u, v128_t s) {
+  return wasm_f64x2_add(wasm_f64x2_mul(u, s), wasm_f64x2_splat(0.0));
 }
 ROTCALC_SIMD_FN void matrix_lanes(v128_t w, v128_t x, v128_t y, v128_t z, double* o) {
   const v128_t ww = wasm_f64x2_mul(w, w), xx = wasm_f64x2_mul(x, x), yy = wasm_f64x2_mul(y, y),
@@ -166,11 +165,12 @@ ROTCALC_SIMD_FN void matrix_lanes(v128_t w, v128_t x, v128_t y, v128_t z, double
   const v128_t xy = wasm_f64x2_mul(x, y), xz = wasm_f64x2_mul(x, z), yz = wasm_f64x2_mul(y, z);
   const v128_t wx = wasm_f64x2_mul(w, x), wy = wasm_f64x2_mul(w, y), wz = wasm_f64x2_mul(w, z);
   const v128_t n2 = wasm_f64x2_add(wasm_f64x2_add(ww, xx), wasm_f64x2_add(yy, zz));
-  const v128_t e0 = diagonal(ww, xx, yy, zz, n2), e1 = off_diagonal(wasm_f64x2_sub(xy, wz), n2),
-               e2 = off_diagonal(wasm_f64x2_add(xz, wy), n2), e3 = off_diagonal(wasm_f64x2_add(xy, wz), n2),
-               e4 = diagonal(ww, yy, xx, zz, n2), e5 = off_diagonal(wasm_f64x2_sub(yz, wx), n2),
-               e6 = off_diagonal(wasm_f64x2_sub(xz, wy), n2), e7 = off_diagonal(wasm_f64x2_add(yz, wx), n2),
-               e8 = diagonal(ww, zz, xx, yy, n2);
+  const v128_t r = wasm_f64x2_div(wasm_f64x2_splat(1.0), n2), s = wasm_f64x2_mul(wasm_f64x2_splat(2.0), r);
+  const v128_t e0 = diagonal(ww, xx, yy, zz, r), e1 = off_diagonal(wasm_f64x2_sub(xy, wz), s),
+               e2 = off_diagonal(wasm_f64x2_add(xz, wy), s), e3 = off_diagonal(wasm_f64x2_add(xy, wz), s),
+               e4 = diagonal(ww, yy, xx, zz, r), e5 = off_diagonal(wasm_f64x2_sub(yz, wx), s),
+               e6 = off_diagonal(wasm_f64x2_sub(xz, wy), s), e7 = off_diagonal(wasm_f64x2_add(yz, wx), s),
+               e8 = diagonal(ww, zz, xx, yy, r);
   // Lane 0 is matrix i (o[0..8]), lane 1 matrix i + 1 (o[9..17]).
   wasm_v128_store(o, wasm_i64x2_shuffle(e0, e1, 0, 2));
   wasm_v128_store(o + 2, wasm_i64x2_shuffle(e2, e3, 0, 2));
@@ -648,7 +648,7 @@ BatchResult to_any(const Representation& to, const double* q, std::size_t n,
 
 // Quaternion -> matrix without normalising q first: the block's quaternions
 // are copied as given (in w, x, y, z order) for to_matrices, whose
-// matrix_from_quaternion divides each entry by |q|^2 and so gives
+// matrix_from_quaternion scales each entry by 1 / |q|^2 and so gives
 // R(q / |q|) from the input's own digits, not from their rounded quotients
 // by |q|. A q whose squares would over- or underflow is scaled by a power of
 // two first (exact; R is homogeneous of degree 0, so the bits are those of

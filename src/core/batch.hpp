@@ -201,7 +201,7 @@ struct ConvertOptions {
 // buffer on the stack and straight on through the to_* kernel, so the result
 // of element i is what the two kernels give it one after the other. One
 // exception: quaternion -> matrix skips the normalisation, since
-// matrix_from_quaternion is homogeneous (it divides each entry by |q|^2);
+// matrix_from_quaternion is homogeneous (it scales each entry by 1 / |q|^2);
 // the input is validated all the same (finite, non-zero). Errors as the
 // kernels' (index into the whole batch): elements before it are written,
 // the bad one and those after are untouched.

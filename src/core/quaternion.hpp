@@ -210,15 +210,19 @@ inline Matrix3 matrix_from_quaternion(const Quaternion& q) {
   // matrix is R(q / |q|) whatever the last-ulp norm error of q. The form
   // 1 - 2(y^2 + z^2) assumes |q| = 1 exactly and turns a norm error of an
   // ulp into up to 2 eps on the diagonal (accuracy report: 5 eps -> 1.7 eps).
-  // Each entry is divided by |q|^2 rather than multiplied by its
-  // reciprocal: then a quaternion of two equal components, such as the
-  // (sqrt(1/2), 0, 0, sqrt(1/2)) of 90 degrees about z, gives 2 wz / |q|^2 =
-  // exactly 1 although sqrt(1/2) is rounded (a reciprocal left 2.2e-16).
+  // One division, r = 1 / |q|^2, and nine products: a division per entry
+  // made the batch conversion division-bound (WASM f64x2: 9 divisions per
+  // pair of matrices). r adds half an ulp to each entry (accuracy report:
+  // q -> R stays within its 4 eps); 2 r is exact, so the off-diagonal
+  // entries are u (2 r) as 2 u r would be. The quarter turns of equal
+  // components stay exact: (sqrt(1/2), 0, 0, sqrt(1/2)) gives wz (2 r) =
+  // (1/2 + 2^-53)(2 - 2^-51), rounded to 1.
   const double n2 = (ww + xx) + (yy + zz);
+  const double r = 1.0 / n2, s = 2.0 * r;
   Matrix3 R;
-  R << ((ww + xx) - (yy + zz)) / n2, 2.0 * (xy - wz) / n2, 2.0 * (xz + wy) / n2,  //
-      2.0 * (xy + wz) / n2, ((ww + yy) - (xx + zz)) / n2, 2.0 * (yz - wx) / n2,   //
-      2.0 * (xz - wy) / n2, 2.0 * (yz + wx) / n2, ((ww + zz) - (xx + yy)) / n2;
+  R << ((ww + xx) - (yy + zz)) * r, (xy - wz) * s, (xz + wy) * s,  //
+      (xy + wz) * s, ((ww + yy) - (xx + zz)) * r, (yz - wx) * s,   //
+      (xz - wy) * s, (yz + wx) * s, ((ww + zz) - (xx + yy)) * r;
   return R.array() + 0.0;  // -0.0 -> +0.0, so printed matrices show no "-0"
 }
 

@@ -99,6 +99,11 @@ test('convert: quaternion -> matrix is R(q) over |q|^2, from q as given', () => 
   const q = Float64Array.of(1, 0, 0, 1, 2 ** 600, 0, 0, 2 ** 600, 2 ** -600, 0, 0, 2 ** -600, 3, 0, 0, 3);
   const m = convert('quaternion', q, 'matrix');
   for (let i = 0; i < 4; ++i) assert.deepEqual(Array.from(m.subarray(9 * i, 9 * i + 9)), [0, -1, 0, 1, 0, 0, 0, 0, 1], `element ${i}`);
+  // The quarter turn from the rounded sqrt(1/2) (one reciprocal of |q|^2,
+  // times 2: the products round to exactly 1 and 0).
+  const h = Math.SQRT1_2;
+  assert.deepEqual(Array.from(convert('quaternion', [h, 0, 0, h], 'matrix')), [0, -1, 0, 1, 0, 0, 0, 0, 1]);
+  assert.deepEqual(Array.from(convert('quaternion', [h, h, 0, 0], 'matrix')), [1, 0, 0, 0, 0, -1, 0, 1, 0]);
   // (1, 1, 1, 1): 120 degrees about (1, 1, 1), the cyclic permutation, exactly.
   assert.deepEqual(Array.from(convert('quaternion', [1, 1, 1, 1], 'matrix')), [0, 0, 1, 1, 0, 0, 0, 1, 0]);
   // scalar last
@@ -310,9 +315,10 @@ test('quaternion -> matrix (f64x2 pairs and an odd last one) has the bits of the
     const [w, x, y, z] = src.subarray(4 * i, 4 * i + 4);
     const ww = w * w, xx = x * x, yy = y * y, zz = z * z, xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y, wz = w * z;
     const n2 = (ww + xx) + (yy + zz);
-    return [((ww + xx) - (yy + zz)) / n2, 2 * (xy - wz) / n2, 2 * (xz + wy) / n2,
-      2 * (xy + wz) / n2, ((ww + yy) - (xx + zz)) / n2, 2 * (yz - wx) / n2,
-      2 * (xz - wy) / n2, 2 * (yz + wx) / n2, ((ww + zz) - (xx + yy)) / n2].map((v) => v + 0);
+    const r = 1 / n2, s = 2 * r;
+    return [((ww + xx) - (yy + zz)) * r, (xy - wz) * s, (xz + wy) * s,
+      (xy + wz) * s, ((ww + yy) - (xx + zz)) * r, (yz - wx) * s,
+      (xz - wy) * s, (yz + wx) * s, ((ww + zz) - (xx + yy)) * r].map((v) => v + 0);
   };
   for (let i = 0; i < n; ++i) {
     const R = formula(q, i);
