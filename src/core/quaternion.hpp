@@ -206,13 +206,13 @@ inline Matrix3 matrix_from_quaternion(const Quaternion& q) {
   const double ww = q.w * q.w, xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const double xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
   const double wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
-  // Homogeneous in q: every entry is divided by the same |q|^2, so the
+  // Homogeneous in q: every entry is scaled by the same 1 / |q|^2, so the
   // matrix is R(q / |q|) whatever the last-ulp norm error of q. The form
   // 1 - 2(y^2 + z^2) assumes |q| = 1 exactly and turns a norm error of an
   // ulp into up to 2 eps on the diagonal (accuracy report: 5 eps -> 1.7 eps).
   // One division, r = 1 / |q|^2, and nine products: a division per entry
-  // made the batch conversion division-bound (WASM f64x2: 9 divisions per
-  // pair of matrices). r adds half an ulp to each entry (accuracy report:
+  // is nine f64x2 divisions per pair of matrices in the batch kernel, which
+  // took a tenth of its time in WASM memory. r adds half an ulp to each entry (accuracy report:
   // q -> R stays within its 4 eps); 2 r is exact, so the off-diagonal
   // entries are u (2 r) as 2 u r would be. The quarter turns of equal
   // components stay exact: (sqrt(1/2), 0, 0, sqrt(1/2)) gives wz (2 r) =
