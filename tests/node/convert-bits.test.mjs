@@ -36,9 +36,10 @@ test('quaternion -> matrix (f64x2 pairs and an odd last one) has the bits of the
     const [w, x, y, z] = src.subarray(4 * i, 4 * i + 4);
     const ww = w * w, xx = x * x, yy = y * y, zz = z * z, xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y, wz = w * z;
     const n2 = (ww + xx) + (yy + zz);
-    return [((ww + xx) - (yy + zz)) / n2, 2 * (xy - wz) / n2, 2 * (xz + wy) / n2,
-      2 * (xy + wz) / n2, ((ww + yy) - (xx + zz)) / n2, 2 * (yz - wx) / n2,
-      2 * (xz - wy) / n2, 2 * (yz + wx) / n2, ((ww + zz) - (xx + yy)) / n2].map((v) => v + 0);
+    const r = 1 / n2, s = 2 * r;
+    return [((ww + xx) - (yy + zz)) * r, (xy - wz) * s, (xz + wy) * s,
+      (xy + wz) * s, ((ww + yy) - (xx + zz)) * r, (yz - wx) * s,
+      (xz - wy) * s, (yz + wx) * s, ((ww + zz) - (xx + yy)) * r].map((v) => v + 0);
   };
   for (let i = 0; i < n; ++i) {
     const R = formula(q, i);
