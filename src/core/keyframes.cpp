@@ -207,7 +207,14 @@ BatchResult spline_coefficients(const double* times, const double* q, std::size_
     const double h = dt[k];
     const Vector3 c0 = (-2.0 * r[k] + h * rate[k] + h * dp_end[k]) / (h * h * h);
     const Vector3 c1 = (3.0 * r[k] - 2.0 * h * rate[k] - h * dp_end[k]) / (h * h);
-    if (!c0.allFinite() || !c1.allFinite() || !rate[k].allFinite()) return fail(Status::non_finite, k);
+    if (!c0.allFinite() || !c1.allFinite() || !rate[k].allFinite()) {
+      // The coupled solve spreads one interval's overflow to its neighbours:
+      // name the first interval whose own 1/dt^3 overflows, if one does.
+      for (std::size_t j = 0; j < segments; ++j) {
+        if (!std::isfinite(1.0 / (dt[j] * dt[j] * dt[j]))) return fail(Status::non_finite, j);
+      }
+      return fail(Status::non_finite, k);
+    }
     store3(c0, coefficients + 9 * k);
     store3(c1, coefficients + 9 * k + 3);
     store3(rate[k], coefficients + 9 * k + 6);

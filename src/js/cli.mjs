@@ -202,7 +202,7 @@ function davenportOf(word) {
   if (axes.length !== 3 || text.slice(at).trim() !== '') {
     throw new UsageError(`target ${JSON.stringify(word)} needs three axes, each a letter x, y, z (signed: -x) or a vector [a,b,c]: ${DAVENPORT_FORM}`);
   }
-  return { axes, order, text };
+  return { axes, order, text: text.trim() };
 }
 
 // ---------------------------------------------------------------- inputs

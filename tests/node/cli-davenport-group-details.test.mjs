@@ -35,10 +35,12 @@ test('davenport targets: an empty axes part, empty or blank vector entries, anyt
 });
 
 test('davenport targets: blanks around the axes are read', async () => {
-  for (const target of ['davenport:x;y;z :extrinsic', 'davenport: x ; y ; z :intrinsic']) {
+  // (the label shows the axes as typed, without the blanks around them)
+  for (const [target, label] of [['davenport:x;y;z :extrinsic', 'davenport x;y;z (extrinsic, rad)'],
+    ['davenport: x ; y ; z :intrinsic', 'davenport x ; y ; z (intrinsic, rad)']]) {
     const r = await runCli([...identity, target]);
     assert.equal(r.status, 0, r.stderr);
-    assert.match(r.stdout, /\(\w+trinsic, rad\) {2}0 {2}0 {2}0\n$/);
+    assert.equal(r.stdout, `${label}  0  0  0\n`);
   }
 });
 

@@ -115,6 +115,10 @@ test('errors name the argument and the value', () => {
   // The spline's coefficients divide by the interval's cube: a tiny interval overflows.
   throwsWith(() => new RotationSpline([0, 1e-110], quarter), RangeError,
     /^new RotationSpline: times\[0\] = 0 and times\[1\] = 1e-110 are too close: the spline's coefficients overflow$/);
+  // The solve couples the intervals, so the overflow shows first in the wide
+  // one before: the message names the tiny one, times[1] to times[2].
+  throwsWith(() => new RotationSpline([-1, 0, 5e-324], RotationArray.identity(3)), RangeError,
+    /^new RotationSpline: times\[1\] = 0 and times\[2\] = 5e-324 are too close: the spline's coefficients overflow$/);
   const s = new Slerp([0, 2], quarter);
   throwsWith(() => s.at([0, 'x']), TypeError, /^Slerp\.at: t\[1\] must be a number, got "x"$/);
   throwsWith(() => s.at('1'), TypeError, /^Slerp\.at: t must be a number or an array of numbers, got "1"$/);
