@@ -242,12 +242,12 @@ async function prerender(page) {
           for (const f of document.querySelectorAll(':is(header, main) :is(input:not([type]), select):not(#ops *)')) {
             f.replaceWith(ghost(f));
           }
-          // Every other control that the first frame does not draw (below
-          // the fold in a content-visibility card, or in a closed area), of
-          // any kind: its look-alike is never drawn before the script starts,
-          // and the browser's form scan at the end of parsing skips it
-          // (measured: first paint 12-28 ms sooner, medians of 40 fresh loads).
-          for (const f of document.querySelectorAll(':is(header, main) :is(.duo, #frames-card, #explain, #ops, details:not([open])) :is(input, select, textarea)')) {
+          // Every control in a closed area, of any kind: its look-alike is
+          // never drawn before the script starts (a content-visibility card
+          // may be, on a tall screen), and the browser's form scan at the end
+          // of parsing skips it (measured with the cards' controls too: first
+          // paint 12-28 ms sooner, medians of 40 fresh loads).
+          for (const f of document.querySelectorAll(':is(header, main) details:not([open]) :is(input, select, textarea)')) {
             f.replaceWith(ghost(f));
           }
           window.rotcalcPrerendered = { header: document.querySelector('header').outerHTML, main: document.querySelector('main').outerHTML };

@@ -834,7 +834,8 @@ let hashTimer = 0;
 let lastHash = '';
 
 function currentHash() {
-  return encodeHash({ ...state, ...extras?.state(), ...fileArea?.state(), src: state.source, in: state.input });
+  // (before the areas have started, the link's own options for them)
+  return encodeHash({ ...state, ...(extras ? extras.state() : linkedExtras), ...(fileArea ? fileArea.state() : linkedFile), src: state.source, in: state.input });
 }
 
 function scheduleHash() {

@@ -209,9 +209,12 @@ BatchResult spline_coefficients(const double* times, const double* q, std::size_
     const Vector3 c1 = (3.0 * r[k] - 2.0 * h * rate[k] - h * dp_end[k]) / (h * h);
     if (!c0.allFinite() || !c1.allFinite() || !rate[k].allFinite()) {
       // The coupled solve spreads one interval's overflow to its neighbours:
-      // name the first interval whose own 1/dt^3 overflows, if one does.
-      for (std::size_t j = 0; j < segments; ++j) {
-        if (!std::isfinite(1.0 / (dt[j] * dt[j] * dt[j]))) return fail(Status::non_finite, j);
+      // unless this one's own 1/dt^3 overflows, name the first that does.
+      const auto overflows = [&](std::size_t j) { return !std::isfinite(1.0 / (dt[j] * dt[j] * dt[j])); };
+      if (!overflows(k)) {
+        for (std::size_t j = 0; j < segments; ++j) {
+          if (overflows(j)) return fail(Status::non_finite, j);
+        }
       }
       return fail(Status::non_finite, k);
     }

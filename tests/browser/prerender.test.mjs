@@ -82,15 +82,17 @@ test('the first frame holds look-alikes of the fields; once started, each is its
       return {
         // (the operations' own fields stay controls: see scripts/build-page.mjs)
         controls: document.querySelectorAll(':is(header, main) :is(input:not([type]), select):not(#ops *)').length,
-        // Below the fold and in closed areas, no control of any kind: the
-        // first frame's own are the settings' switches and the paste box.
-        others: [...document.querySelectorAll(':is(header, main) :is(input, select, textarea)')].map((f) => f.name || f.id),
+        // In closed areas no control of any kind; in the header, only the
+        // settings' switches.
+        closed: document.querySelectorAll('details:not([open]) :is(input, select, textarea)').length,
+        header: [...document.querySelectorAll('header :is(input, select, textarea)')].map((f) => f.name || f.id),
         ghosts: [...document.querySelectorAll('rc-input, rc-select, rc-textarea')].map((g) => signature(g, g.localName.slice(3))),
       };
     }, signature.toString());
     assert.equal(parsed.controls, 0, 'no text field or list is a form control before the script starts');
-    assert.deepEqual(parsed.others, ['units', 'units', 'order', 'order', 'paste-text']);
-    for (const id of ['op-t', 'op-show', 'code-text', 'kf-text', 'kf-t', 'file-input', 'file-skip']) {
+    assert.equal(parsed.closed, 0, 'no form control in a closed area before the script starts');
+    assert.deepEqual(parsed.header, ['units', 'units', 'order', 'order']);
+    for (const id of ['kf-text', 'kf-t', 'file-input', 'file-skip', 'dv-order']) {
       assert.ok(parsed.ghosts.some((g) => g.includes(` id=${id} `) || g.endsWith(` id=${id}`)), `#${id} is a look-alike`);
     }
     assert.ok(parsed.ghosts.filter((g) => g.startsWith('input')).length >= 30, parsed.ghosts.join('\n'));

@@ -32,6 +32,8 @@ test('quaternion -> matrix (f64x2 pairs and an odd last one) has the bits of the
   const viaArray = rs.toMatrices();
   const unit = rs.toQuaternions();
   rs.free();
+  // (An equivalence check: the f64x2 pairs against the scalar formula, bit
+  // for bit. Exact values known by hand are in heap.test.mjs.)
   const formula = (src, i) => {
     const [w, x, y, z] = src.subarray(4 * i, 4 * i + 4);
     const ww = w * w, xx = x * x, yy = y * y, zz = z * z, xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y, wz = w * z;

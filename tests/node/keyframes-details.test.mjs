@@ -115,6 +115,9 @@ test('errors name the argument and the value', () => {
   // The spline's coefficients divide by the interval's cube: a tiny interval overflows.
   throwsWith(() => new RotationSpline([0, 1e-110], quarter), RangeError,
     /^new RotationSpline: times\[0\] = 0 and times\[1\] = 1e-110 are too close: the spline's coefficients overflow$/);
+  // Just inside: an interval of 1e-100 has a cube of 1e-300, and its
+  // quarter turn's coefficients (about r/h^3 = 1.6e300) are finite.
+  assert.equal(new RotationSpline([0, 1e-100], quarter).at(0).equals(Rotation.identity()), true);
   // The solve couples the intervals, so the overflow shows first in the wide
   // one before: the message names the tiny one, times[1] to times[2].
   throwsWith(() => new RotationSpline([-1, 0, 5e-324], RotationArray.identity(3)), RangeError,
