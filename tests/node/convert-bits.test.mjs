@@ -5,19 +5,12 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { init } from 'rotcalc';
-import { random } from './helpers.mjs';
+import { bits, random, sameBits } from './helpers.mjs';
 
 const { RotationArray, convert } = await init();
 
 const next = random(13);
 const uniform = (count, scale = 1) => Float64Array.from({ length: count }, () => scale * (2 * next() - 1));
-const bits = (x) => new BigUint64Array(Float64Array.of(x).buffer)[0];
-function sameBits(actual, expected, label) {
-  assert.equal(actual.length, expected.length, `${label}: length`);
-  for (let k = 0; k < expected.length; ++k) {
-    if (bits(actual[k]) !== bits(expected[k])) assert.fail(`${label}: [${k}] is ${actual[k]}, expected ${expected[k]}`);
-  }
-}
 
 test('quaternion -> matrix (f64x2 pairs and an odd last one) has the bits of the scalar formula, on 10^6 + 1 inputs', () => {
   // The core's operations in its order (src/core/quaternion.hpp,

@@ -9,20 +9,13 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { init } from 'rotcalc';
-import { EPS, random } from './helpers.mjs';
+import { bits, EPS, random, sameBits } from './helpers.mjs';
 
 const { Rotation, RotationArray, HeapArray, memory, convert } = await init();
 
 const next = random(13);
 const N = 300;
 const uniform = (count, scale = 1) => Float64Array.from({ length: count }, () => scale * (2 * next() - 1));
-const bits = (x) => new BigUint64Array(Float64Array.of(x).buffer)[0];
-function sameBits(actual, expected, label) {
-  assert.equal(actual.length, expected.length, `${label}: length`);
-  for (let k = 0; k < expected.length; ++k) {
-    if (bits(actual[k]) !== bits(expected[k])) assert.fail(`${label}: [${k}] is ${actual[k]}, expected ${expected[k]}`);
-  }
-}
 function throwsWith(fn, Class, pattern) {
   assert.throws(fn, (e) => e instanceof Class && pattern.test(e.message), `expected ${Class.name} matching ${pattern}`);
 }

@@ -34,6 +34,16 @@ export function maxAbsDiff(a, b) {
   return Math.max(...fa.map((v, i) => Math.abs(v - fb[i])));
 }
 
+/** A double's 64 bits, to compare results bit for bit (0 and -0 differ). */
+export const bits = (x) => new BigUint64Array(Float64Array.of(x).buffer)[0];
+
+export function sameBits(actual, expected, label) {
+  assert.equal(actual.length, expected.length, `${label}: length`);
+  for (let k = 0; k < expected.length; ++k) {
+    if (bits(actual[k]) !== bits(expected[k])) assert.fail(`${label}: [${k}] is ${actual[k]}, expected ${expected[k]}`);
+  }
+}
+
 export function assertClose(actual, expected, tol, message = '') {
   const d = Array.isArray(actual) ? maxAbsDiff(actual, expected) : Math.abs(actual - expected);
   assert.ok(d <= tol, `${message} |difference| = ${d} > ${tol}\n  actual:   ${JSON.stringify(actual)}\n  expected: ${JSON.stringify(expected)}`);
